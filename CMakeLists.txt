@@ -1,0 +1,42 @@
+cmake_minimum_required(VERSION 3.22)
+project(radiant VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+# Program in build/bin, core library in build/lib, plugins in build/lib/radiant/plugins.
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+set(RADIANT_PLUGIN_DIR ${CMAKE_BINARY_DIR}/lib/radiant/plugins)
+set(CMAKE_BUILD_RPATH "${CMAKE_BINARY_DIR}/lib")
+
+find_package(PkgConfig REQUIRED)
+# The CMake configs of OpenImageIO and OpenColorIO on Debian 12 are broken; pkg-config works.
+pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
+pkg_check_modules(OCIO REQUIRED IMPORTED_TARGET OpenColorIO)
+find_package(embree 3 REQUIRED)
+find_package(TBB REQUIRED)
+find_package(pugixml REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)
+find_package(fmt REQUIRED)
+find_package(assimp REQUIRED)
+find_package(Boost REQUIRED)
+
+include(cmake/RadiantPlugin.cmake)
+
+add_subdirectory(core)
+add_subdirectory(materials)
+add_subdirectory(integrators)
+add_subdirectory(plugins)
+
+option(RADIANT_TESTS "Build the test suite" ON)
+if(RADIANT_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()

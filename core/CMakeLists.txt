@@ -1,0 +1,27 @@
+add_library(radiant-core SHARED
+  src/discrete.cpp
+  src/error.cpp
+  src/film.cpp
+  src/image_io.cpp
+  src/integrator.cpp
+  src/mesh.cpp
+  src/object.cpp
+  src/parser.cpp
+  src/plugin.cpp
+  src/properties.cpp
+  src/ray.cpp
+  src/scene.cpp
+  src/sensor.cpp
+  src/shape.cpp
+  src/spectrum.cpp
+  src/transform.cpp
+  src/warp.cpp)
+add_library(radiant::core ALIAS radiant-core)
+target_include_directories(radiant-core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_compile_definitions(radiant-core PUBLIC RADIANT_VERSION="${PROJECT_VERSION}")
+target_link_libraries(radiant-core
+  PUBLIC fmt::fmt
+  PRIVATE embree TBB::tbb pugixml::pugixml PkgConfig::OIIO ${CMAKE_DL_LIBS})
+target_compile_options(radiant-core PRIVATE -Wall -Wextra -Wno-unused-parameter)
+
+add_subdirectory(cli)

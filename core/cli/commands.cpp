@@ -1,0 +1,97 @@
+#include "commands.h"
+#include "progress.h"
+#include "radiant/image_io.h"
+#include "radiant/logging.h"
+#include "radiant/mesh.h"
+#include "radiant/plugin.h"
+
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+#include <unistd.h>
+
+namespace fs = std::filesystem;
+
+namespace radiant::cli {
+
+static std::atomic<bool> g_interrupted{false};
+
+extern "C" void on_sigint(int) { g_interrupted = true; }
+
+int render(const RenderArgs &args) {
+    set_quiet(args.quiet);
+    Scene scene(load_scene_file(args.scene, args.parser));
+    std::vector<fs::path> outputs = args.outputs;
+    if (outputs.empty()) outputs.push_back(args.scene.stem().string() + ".exr");
+    for (const fs::path &out : outputs)
+        if (out.extension() != ".exr")
+            throw Error(fmt::format("cannot write '{}': only .exr output is supported yet",
+                                    out.string()));
+
+    Film &film = scene.sensor().film();
+    uint64_t total = uint64_t(film.width()) * film.height() * scene.sensor().sampler().sample_count();
+    ProgressBar bar(!args.quiet && isatty(STDERR_FILENO), total);
+    RenderOptions opts;
+    opts.threads = args.threads;
+    opts.cancel = &g_interrupted;
+    opts.progress = [&](double f) { bar.update(f); };
+    std::signal(SIGINT, on_sigint);
+
+    Integrator &integrator = scene.integrator();
+    integrator.preprocess(scene);
+    RenderStats stats = integrator.render(scene, opts);
+    bar.finish();
+    std::signal(SIGINT, SIG_DFL);
+
+    Image img = film.develop();
+    img.metadata["radiant:version"] = RADIANT_VERSION;
+    img.metadata["radiant:integrator"] = integrator.plugin_name();
+    img.metadata["radiant:spp"] = std::to_string(stats.spp);
+    img.metadata["radiant:seed"] = std::to_string(scene.sensor().sampler().seed());
+    img.metadata["radiant:seconds"] = fmt::format("{:.3f}", stats.seconds);
+    img.metadata["radiant:invalid_samples"] = std::to_string(stats.invalid_samples);
+    img.metadata["radiant:interrupted"] = stats.cancelled ? "true" : "false";
+    for (const fs::path &out : outputs) write_image(img, out);
+
+    if (stats.invalid_samples > 0)
+        warn("{} sample(s) were NaN or infinite and were left out", stats.invalid_samples);
+    radiant::info("{}x{}, {} spp, {:.2f} s, {:.3g} samples/s{} -> {}", film.width(), film.height(),
+         stats.spp, stats.seconds, double(stats.samples) / std::max(stats.seconds, 1e-9),
+         stats.cancelled ? " (interrupted)" : "", outputs.front().string());
+    return stats.cancelled ? 130 : 0;
+}
+
+int plugins() {
+    auto &reg = PluginRegistry::instance();
+    auto all = reg.list_all();
+    for (const PluginInfo &p : all)
+        std::printf("%-16s %-11s %s\n", p.name, kind_tag(p.kind), p.description);
+    std::printf("(%zu plugins; searched", all.size());
+    for (const auto &dir : reg.search_path()) std::printf(" %s", dir.c_str());
+    std::printf(")\n");
+    return 0;
+}
+
+int info(const fs::path &file, const ParserOptions &opts) {
+    Scene scene(load_scene_file(file, opts));
+    Film &film = scene.sensor().film();
+    std::printf("scene       %s\n", file.c_str());
+    std::printf("integrator  %s\n", scene.integrator().plugin_name().c_str());
+    std::printf("sensor      %s, film %s %dx%d, sampler %s %u spp\n",
+                scene.sensor().plugin_name().c_str(), film.plugin_name().c_str(), film.width(),
+                film.height(), scene.sensor().sampler().plugin_name().c_str(),
+                scene.sensor().sampler().sample_count());
+    uint64_t tris = 0;
+    for (const auto &s : scene.shapes())
+        if (const Mesh *m = s->as_mesh()) tris += m->triangle_count();
+    std::printf("shapes      %zu (%llu triangles)\n", scene.shapes().size(),
+                (unsigned long long)tris);
+    std::printf("emitters    %zu\n", scene.emitters().size());
+    std::printf("plugins    ");
+    for (const std::string &name : PluginRegistry::instance().loaded())
+        std::printf(" %s", name.c_str());
+    std::printf("\n");
+    return 0;
+}
+
+} // namespace radiant::cli

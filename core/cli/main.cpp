@@ -1,0 +1,79 @@
+// radiant command line: render, plugins, info.
+#include "commands.h"
+#include "radiant/logging.h"
+#include "radiant/plugin.h"
+
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+
+using namespace radiant;
+
+static void add_defines(CLI::App &cmd, std::vector<std::string> &defines) {
+    cmd.add_option("-D,--define", defines, "Override a scene <default>: name=value");
+}
+
+static ParserOptions parse_defines(const std::vector<std::string> &defines, ParserOptions o) {
+    for (const std::string &d : defines) {
+        size_t eq = d.find('=');
+        if (eq == std::string::npos || eq == 0)
+            throw Error(fmt::format("-D expects name=value, got '{}'", d));
+        o.defines[d.substr(0, eq)] = d.substr(eq + 1);
+    }
+    return o;
+}
+
+int main(int argc, char **argv) {
+    CLI::App app{"radiant: a global-illumination research renderer for Mitsuba 3 scenes"};
+    app.require_subcommand(1);
+    std::vector<std::string> plugin_path;
+    bool lenient = false;
+    app.add_option("--plugin-path", plugin_path, "Extra plugin folder, searched first")
+        ->take_all();
+
+    cli::RenderArgs ra;
+    std::vector<std::string> defines;
+    std::vector<std::string> outputs;
+    auto *render = app.add_subcommand("render", "Render a scene file");
+    render->add_option("scene", ra.scene, "Mitsuba 3 XML scene")->required();
+    render->add_option("-o,--output", outputs, "Output image (.exr); may be repeated");
+    render->add_option("--spp", ra.parser.spp, "Samples per pixel (overrides the scene)");
+    render->add_option("--threads", ra.threads, "Worker threads (default: all cores)");
+    render->add_option("--seed", ra.parser.seed, "Sampler seed (overrides the scene)");
+    render->add_option("--integrator", ra.parser.integrator, "Integrator plugin to use instead");
+    render->add_flag("--lenient", lenient, "Unknown scene parameters warn instead of failing");
+    render->add_flag("-q,--quiet", ra.quiet, "No progress or information on stderr");
+    add_defines(*render, defines);
+    for (CLI::App *sub : {render}) sub->add_option("--plugin-path", plugin_path)->take_all();
+
+    auto *plugins = app.add_subcommand("plugins", "List the plugins found");
+    plugins->add_option("--plugin-path", plugin_path)->take_all();
+
+    std::filesystem::path info_scene;
+    std::vector<std::string> info_defines;
+    auto *info = app.add_subcommand("info", "Show what a scene contains and loads");
+    info->add_option("scene", info_scene, "Mitsuba 3 XML scene")->required();
+    info->add_option("--plugin-path", plugin_path)->take_all();
+    info->add_flag("--lenient", lenient, "Unknown scene parameters warn instead of failing");
+    add_defines(*info, info_defines);
+
+    CLI11_PARSE(app, argc, argv);
+    try {
+        std::vector<std::filesystem::path> paths(plugin_path.begin(), plugin_path.end());
+        PluginRegistry::instance().set_search_path(paths);
+        PluginRegistry::instance().set_lenient(lenient);
+        if (render->parsed()) {
+            ra.parser = parse_defines(defines, ra.parser);
+            ra.outputs.assign(outputs.begin(), outputs.end());
+            return cli::render(ra);
+        }
+        if (plugins->parsed()) return cli::plugins();
+        return cli::info(info_scene, parse_defines(info_defines, {}));
+    } catch (const Error &e) {
+        std::fprintf(stderr, "radiant: error: %s\n", e.what());
+        return 1;
+    } catch (const std::exception &e) {
+        std::fprintf(stderr, "radiant: error: %s\n", e.what());
+        return 1;
+    }
+}

@@ -1,0 +1,67 @@
+// BSDF interface. Directions are in the local shading frame (+Z is the shading normal); `si.wi`
+// points towards the viewer (or, in importance mode, towards the light path's origin).
+//
+// Convention (as Mitsuba 3 and Nori): `eval` returns f(wi, wo) * |cos(theta_o)|, and `sample`
+// returns the weight f(wi, wo) * |cos(theta_o)| / pdf(wo). Keep to it in every plugin.
+#pragma once
+
+#include "radiant/color.h"
+#include "radiant/interaction.h"
+#include "radiant/object.h"
+
+#include <utility>
+
+namespace radiant {
+
+enum BSDFFlags : uint32_t {
+    BSDFNone = 0,
+    DiffuseReflection = 1u << 0,
+    DiffuseTransmission = 1u << 1,
+    GlossyReflection = 1u << 2,
+    GlossyTransmission = 1u << 3,
+    DeltaReflection = 1u << 4,
+    DeltaTransmission = 1u << 5,
+    Diffuse = DiffuseReflection | DiffuseTransmission,
+    Glossy = GlossyReflection | GlossyTransmission,
+    Delta = DeltaReflection | DeltaTransmission,
+    Smooth = Diffuse | Glossy,
+};
+
+/// Radiance: paths traced from the camera. Importance: paths traced from lights (the adjoint).
+enum class TransportMode { Radiance, Importance };
+
+struct BSDFContext {
+    TransportMode mode = TransportMode::Radiance;
+};
+
+struct BSDFSample {
+    Vector3f wo;
+    float pdf = 0;
+    /// Relative index of refraction along the sampled direction (1 for reflection).
+    float eta = 1;
+    uint32_t sampled_flags = BSDFNone;
+};
+
+class BSDF : public Object {
+public:
+    static constexpr PluginKind Kind = PluginKind::BSDF;
+    PluginKind kind() const override { return Kind; }
+
+    /// Samples an outgoing direction; returns it with f*|cos|/pdf, or a zero weight on failure.
+    virtual std::pair<BSDFSample, Color> sample(const BSDFContext &ctx,
+                                                const SurfaceInteraction &si, float u1,
+                                                Point2f u2) const = 0;
+    /// f(wi, wo) * |cos(theta_o)|; zero for delta lobes.
+    virtual Color eval(const BSDFContext &ctx, const SurfaceInteraction &si,
+                       Vector3f wo) const = 0;
+    /// Solid-angle density of `sample` producing `wo`; zero for delta lobes.
+    virtual float pdf(const BSDFContext &ctx, const SurfaceInteraction &si,
+                      Vector3f wo) const = 0;
+    /// Union of the lobes this BSDF has.
+    uint32_t flags() const { return m_flags; }
+
+protected:
+    uint32_t m_flags = BSDFNone;
+};
+
+} // namespace radiant

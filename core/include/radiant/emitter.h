@@ -1,0 +1,70 @@
+// Emitter interface. Direction sampling works towards a reference point (next-event
+// estimation); ray sampling leaves the emitter (light tracing, photon mapping, radiosity).
+#pragma once
+
+#include "radiant/color.h"
+#include "radiant/interaction.h"
+#include "radiant/object.h"
+
+#include <utility>
+
+namespace radiant {
+
+class Scene;
+class Shape;
+
+enum EmitterFlags : uint32_t {
+    EmitterDeltaPosition = 1u << 0,
+    EmitterDeltaDirection = 1u << 1,
+    EmitterInfinite = 1u << 2,
+    EmitterSurface = 1u << 3,
+};
+
+/// A point on an emitter as seen from a reference point.
+struct DirectionSample {
+    Point3f p;
+    Normal3f n;
+    /// Surface coordinates of `p` (for textured emitters).
+    Point2f uv;
+    /// Unit direction from the reference point to `p`.
+    Vector3f d;
+    float dist = 0;
+    /// Solid-angle density (or the discrete probability of a delta emitter).
+    float pdf = 0;
+    bool delta = false;
+};
+
+class Emitter : public Object {
+public:
+    static constexpr PluginKind Kind = PluginKind::Emitter;
+    PluginKind kind() const override { return Kind; }
+
+    /// Samples a point on the emitter seen from `ref`; returns it with radiance/pdf (zero when
+    /// the sample failed). Visibility is not tested.
+    virtual std::pair<DirectionSample, Color> sample_direction(const SurfaceInteraction &ref,
+                                                               Point2f u) const = 0;
+    /// Density with which `sample_direction` from `ref` produces `ds` (zero for delta lights).
+    virtual float pdf_direction(const SurfaceInteraction &ref, const DirectionSample &ds) const = 0;
+    /// Radiance leaving a surface emitter at `si` towards `si.wi`.
+    virtual Color eval(const SurfaceInteraction &si) const { return {}; }
+    /// Radiance arriving along `ray` from an infinite emitter.
+    virtual Color eval_environment(const Ray &ray) const { return {}; }
+    /// Density of `sample_direction` for an infinite emitter in world direction `d`.
+    virtual float pdf_environment(Vector3f d) const { return 0; }
+    /// Samples a ray leaving the emitter; returns it with power/pdf.
+    virtual std::pair<Ray, Color> sample_ray(Point2f u1, Point2f u2) const = 0;
+    /// Total emitted power; weights the scene's emitter-sampling table.
+    virtual float power() const = 0;
+
+    /// Called once when the scene is built (infinite emitters need its bounds).
+    virtual void set_scene(const Scene &scene) {}
+    /// Called for an emitter nested in a shape.
+    virtual void set_shape(const Shape *shape) {}
+    uint32_t flags() const { return m_flags; }
+    bool is_delta() const { return m_flags & (EmitterDeltaPosition | EmitterDeltaDirection); }
+
+protected:
+    uint32_t m_flags = 0;
+};
+
+} // namespace radiant

@@ -1,0 +1,75 @@
+// Film: accumulates filtered, weighted sample sums per pixel. Integrators render tiles into
+// ImageBlocks and the film merges them in a fixed order, so images do not depend on threads.
+#pragma once
+
+#include "radiant/color.h"
+#include "radiant/object.h"
+#include "radiant/properties.h"
+#include "radiant/rfilter.h"
+
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace radiant {
+
+/// A float image with named channels, row-major, channels interleaved.
+struct Image {
+    int width = 0, height = 0;
+    std::vector<std::string> channels;
+    std::vector<float> data;
+    std::map<std::string, std::string> metadata;
+    float *pixel(int x, int y) { return &data[(size_t(y) * width + x) * channels.size()]; }
+    const float *pixel(int x, int y) const {
+        return &data[(size_t(y) * width + x) * channels.size()];
+    }
+};
+
+/// A rectangle of pixels (with a border for the filter) that one thread writes to.
+class ImageBlock {
+public:
+    /// Channels: RGB, weight, and the second moment RGB when `moments` is set.
+    ImageBlock(int ox, int oy, int w, int h, const ReconstructionFilter *filter, bool moments);
+    /// Splats a sample at film position `pos` (pixels, continuous).
+    void put(Point2f pos, Color value);
+    int channel_count() const { return m_channels; }
+
+private:
+    friend class Film;
+    int m_ox, m_oy, m_w, m_h, m_border, m_channels;
+    const ReconstructionFilter *m_filter;
+    std::vector<float> m_data;
+};
+
+class Film : public Object {
+public:
+    static constexpr PluginKind Kind = PluginKind::Film;
+    PluginKind kind() const override { return Kind; }
+
+    explicit Film(const Properties &props);
+
+    int width() const { return m_width; }
+    int height() const { return m_height; }
+    const ReconstructionFilter *filter() const { return m_filter.get(); }
+
+    /// Allocates the accumulation buffer; `moments` adds second-moment channels.
+    void prepare(bool moments);
+    bool has_moments() const { return m_moments; }
+    /// A block covering pixels [ox, ox+w) x [oy, oy+h) plus the filter border.
+    std::unique_ptr<ImageBlock> create_block(int ox, int oy, int w, int h) const;
+    /// Adds a block into the film. Callers merge blocks in a fixed order.
+    void put_block(const ImageBlock &block);
+    /// Normalized image: R,G,B (and m2.R,m2.G,m2.B with moments).
+    Image develop() const;
+
+protected:
+    int m_width = 768, m_height = 576;
+    std::shared_ptr<ReconstructionFilter> m_filter;
+
+private:
+    bool m_moments = false;
+    std::vector<double> m_data;
+};
+
+} // namespace radiant

@@ -1,0 +1,62 @@
+// Integrator interface, and the tiled, deterministic render loop that most integrators use by
+// implementing only `Li`.
+#pragma once
+
+#include "radiant/color.h"
+#include "radiant/object.h"
+#include "radiant/ray.h"
+
+#include <atomic>
+#include <cstdint>
+#include <functional>
+
+namespace radiant {
+
+class Scene;
+class Sensor;
+class Sampler;
+
+/// Which part of light transport an integrator solves; generic tests pick checks by it.
+enum class Transport { Full, DirectOnly, Whitted, DiffuseOnly };
+
+struct RenderOptions {
+    /// 0 uses every core.
+    int threads = 0;
+    /// Set by SIGINT handling (or a test) to stop early; the samples taken so far are kept.
+    const std::atomic<bool> *cancel = nullptr;
+    /// Called with the fraction done, from one thread at a time.
+    std::function<void(double)> progress;
+};
+
+struct RenderStats {
+    uint32_t spp = 0;
+    double seconds = 0;
+    uint64_t samples = 0;
+    /// Samples whose radiance was NaN or infinite; they are not splatted.
+    uint64_t invalid_samples = 0;
+    bool cancelled = false;
+};
+
+class Integrator : public Object {
+public:
+    static constexpr PluginKind Kind = PluginKind::Integrator;
+    PluginKind kind() const override { return Kind; }
+
+    virtual Transport transport() const { return Transport::Full; }
+    /// Work done once before rendering (photon maps, radiosity solutions); nothing by default.
+    virtual void preprocess(const Scene &scene) {}
+    /// Renders the scene's sensor into its film.
+    virtual RenderStats render(const Scene &scene, const RenderOptions &opts) = 0;
+};
+
+class SamplingIntegrator : public Integrator {
+public:
+    /// Tiles over TBB; each pixel sample calls `Li`. Tiles merge into the film in tile order.
+    RenderStats render(const Scene &scene, const RenderOptions &opts) override;
+    /// Radiance arriving along `ray`.
+    virtual Color Li(const Scene &scene, Sampler &sampler, const Ray &ray) const = 0;
+    /// Whether the film keeps second moments of the samples (the `moment` integrator).
+    virtual bool wants_moments() const { return false; }
+};
+
+} // namespace radiant

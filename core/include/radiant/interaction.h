@@ -1,0 +1,40 @@
+// What a ray query returns: the surface point and everything shading needs there.
+#pragma once
+
+#include "radiant/color.h"
+#include "radiant/ray.h"
+
+namespace radiant {
+
+class Shape;
+class BSDF;
+class Emitter;
+
+struct SurfaceInteraction {
+    Point3f p;
+    /// Per-axis bound on the floating-point error of `p`.
+    Vector3f p_error;
+    /// Geometric normal, facing the side the shape's orientation (and flip_normals) gives.
+    Normal3f n;
+    /// Shading frame; its normal is the interpolated vertex normal where the mesh has one.
+    Frame sh_frame;
+    Point2f uv;
+    float t = Inf;
+    /// Direction towards the ray origin, in the shading frame.
+    Vector3f wi;
+    const Shape *shape = nullptr;
+    uint32_t prim_index = 0;
+
+    bool is_valid() const { return t < Inf; }
+    Vector3f to_world(Vector3f v) const { return sh_frame.to_world(v); }
+    Vector3f to_local(Vector3f v) const { return sh_frame.to_local(v); }
+    const BSDF *bsdf() const;
+    const Emitter *emitter() const;
+
+    /// A ray leaving this point in direction `d`, offset so it does not hit this surface again.
+    Ray spawn_ray(Vector3f d) const;
+    /// A shadow ray from this point to `target` that stops just short of it.
+    Ray spawn_ray_to(Point3f target) const;
+};
+
+} // namespace radiant

@@ -1,0 +1,47 @@
+// Triangle-mesh shape. Mesh-file plugins (obj, ply) and meshed primitives (rectangle, cube)
+// fill one in world space; Embree intersects it directly.
+#pragma once
+
+#include "radiant/discrete.h"
+#include "radiant/shape.h"
+
+namespace radiant {
+
+class Mesh : public Shape {
+public:
+    explicit Mesh(const Properties &props);
+
+    const Mesh *as_mesh() const override { return this; }
+    BoundingBox bbox() const override { return m_bbox; }
+    SurfaceInteraction compute_surface_interaction(const Ray &ray, float t, uint32_t prim,
+                                                   Point2f uv) const override;
+    PositionSample sample_position(Point2f u) const override;
+    float surface_area() const override { return m_area; }
+    TriangleMesh to_mesh() const override;
+
+    uint32_t triangle_count() const { return uint32_t(m_indices.size() / 3); }
+    const std::vector<Point3f> &positions() const { return m_positions; }
+    const std::vector<uint32_t> &indices() const { return m_indices; }
+    bool has_normals() const { return !m_normals.empty(); }
+    bool has_uvs() const { return !m_uvs.empty(); }
+    /// Memory the geometry takes, per triangle (normals and UVs only count when present).
+    float bytes_per_triangle() const;
+
+protected:
+    /// Takes object-space geometry and moves it to world space with `to_world`. Drops (with one
+    /// warning) triangles that have a non-finite vertex or zero area. Normals and UVs may be
+    /// empty; `flip_normals` reverses the orientation.
+    void set_geometry(TriangleMesh mesh, const Transform &to_world, bool flip_normals);
+
+private:
+    std::vector<Point3f> m_positions;
+    std::vector<uint32_t> m_indices;
+    std::vector<Normal3f> m_normals;
+    std::vector<Point2f> m_uvs;
+    DiscreteDistribution m_area_distr;
+    BoundingBox m_bbox;
+    float m_area = 0;
+    bool m_flip = false;
+};
+
+} // namespace radiant

@@ -1,0 +1,28 @@
+// Reads Mitsuba 3 XML scene files into plugin objects.
+#pragma once
+
+#include "radiant/scene.h"
+
+#include <filesystem>
+#include <map>
+#include <string>
+
+namespace radiant {
+
+struct ParserOptions {
+    /// -D name=value overrides of <default> values.
+    std::map<std::string, std::string> defines;
+    /// Replaces the scene's integrator type (--integrator), keeping none of its parameters.
+    std::string integrator;
+    /// Replaces the sampler's sample_count (--spp) and seed (--seed) when set.
+    int64_t spp = -1;
+    int64_t seed = -1;
+};
+
+/// Parses `file` and creates every object it declares. Errors carry file:line:col.
+SceneObjects load_scene_file(const std::filesystem::path &file, const ParserOptions &opts = {});
+/// The same for a scene given as a string; `name` is used in error messages.
+SceneObjects load_scene_string(const std::string &xml, const ParserOptions &opts = {},
+                               const std::string &name = "<string>");
+
+} // namespace radiant

@@ -1,0 +1,82 @@
+// The plugin registry: finds plugin libraries by name and opens each only when asked for.
+#pragma once
+
+#include "radiant/object.h"
+#include "radiant/properties.h"
+
+#include <filesystem>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <vector>
+
+namespace radiant {
+
+/// Bumped whenever an interface in core/include changes in a way that breaks plugins.
+constexpr int PluginAbiVersion = 1;
+
+using PluginFactory = ObjectPtr (*)(const Properties &);
+
+/// What a plugin library's entry point `radiant_plugin_info` returns.
+struct PluginInfo {
+    int abi_version;
+    PluginKind kind;
+    const char *name;
+    const char *description;
+    PluginFactory factory;
+};
+
+class PluginRegistry {
+public:
+    static PluginRegistry &instance();
+
+    /// Search order, first match wins: `extra` (--plugin-path), RADIANT_PLUGIN_PATH, then
+    /// <program folder>/../lib/radiant/plugins.
+    void set_search_path(const std::vector<std::filesystem::path> &extra);
+    const std::vector<std::filesystem::path> &search_path() const { return m_path; }
+
+    /// The plugin called `name`, opened on first request. Throws when it is missing, was built
+    /// for another ABI, or is not of kind `kind`.
+    const PluginInfo &get(const std::string &name, PluginKind kind);
+    /// Creates an object from a plugin; checks that every parameter was read.
+    ObjectPtr create(const std::string &name, PluginKind kind, const Properties &props,
+                     const std::string &id = {});
+    /// Opens every plugin library on the search path (for `radiant plugins`).
+    std::vector<PluginInfo> list_all();
+    /// Names of the plugins opened so far, in the order they were opened.
+    std::vector<std::string> loaded() const;
+
+    /// Reject unknown parameters (default) or only warn about them.
+    void set_lenient(bool lenient) { m_lenient = lenient; }
+
+private:
+    PluginRegistry();
+    const PluginInfo *open(const std::filesystem::path &file, const std::string &name);
+
+    struct Entry {
+        std::string name;
+        const PluginInfo *info;
+    };
+    std::vector<std::filesystem::path> m_path;
+    std::vector<Entry> m_loaded;
+    bool m_lenient = false;
+    mutable std::recursive_mutex m_mutex;
+};
+
+} // namespace radiant
+
+#ifndef RADIANT_PLUGIN_NAME
+#define RADIANT_PLUGIN_NAME "unnamed"
+#endif
+
+/// Registers `Class` as the one plugin of this library; its name comes from the CMake target.
+#define RADIANT_EXPORT_PLUGIN(Class, Description)                                                \
+    extern "C" __attribute__((visibility("default"))) const radiant::PluginInfo *                \
+    radiant_plugin_info() {                                                                     \
+        static const radiant::PluginInfo info{                                                  \
+            radiant::PluginAbiVersion, Class::Kind, RADIANT_PLUGIN_NAME, Description,           \
+            [](const radiant::Properties &p) -> radiant::ObjectPtr {                            \
+                return std::make_shared<Class>(p);                                              \
+            }};                                                                                 \
+        return &info;                                                                           \
+    }

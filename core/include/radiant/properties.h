@@ -1,0 +1,86 @@
+// Typed parameters of one scene object. Every read marks the entry used, so that the loader can
+// reject parameters that no plugin looked at (typos, parameters of another plugin).
+#pragma once
+
+#include "radiant/color.h"
+#include "radiant/error.h"
+#include "radiant/object.h"
+#include "radiant/transform.h"
+
+#include <cstdint>
+#include <functional>
+#include <initializer_list>
+#include <optional>
+#include <string>
+#include <variant>
+#include <vector>
+
+namespace radiant {
+
+class Texture;
+
+enum class PropertyType { Bool, Integer, Float, String, Point, Vector, Color, Transform, Object };
+const char *type_name(PropertyType t);
+
+struct Property {
+    std::string name;
+    PropertyType type;
+    std::variant<bool, int64_t, double, std::string, Vector3f, Color, Transform, ObjectPtr> value;
+    SourceLocation loc;
+    mutable bool used = false;
+};
+
+class Properties {
+public:
+    Properties() = default;
+    Properties(std::string plugin, SourceLocation loc) : m_plugin(std::move(plugin)), m_loc(loc) {}
+
+    const std::string &plugin_name() const { return m_plugin; }
+    const SourceLocation &location() const { return m_loc; }
+
+    /// Adds an entry; a repeated name is an error at the second definition.
+    void set(Property p);
+    /// Adds a nested object; unnamed ones get the names "_arg_0", "_arg_1", ...
+    void set_object(std::string name, ObjectPtr obj, SourceLocation loc);
+    bool has(const std::string &name) const { return find(name) != nullptr; }
+
+    bool get_bool(const std::string &name, std::optional<bool> def = {}) const;
+    int64_t get_int(const std::string &name, std::optional<int64_t> def = {}) const;
+    /// Accepts an integer too, as Mitsuba does.
+    float get_float(const std::string &name, std::optional<float> def = {}) const;
+    std::string get_string(const std::string &name, std::optional<std::string> def = {}) const;
+    Point3f get_point(const std::string &name, std::optional<Point3f> def = {}) const;
+    Vector3f get_vector(const std::string &name, std::optional<Vector3f> def = {}) const;
+    /// Accepts rgb, spectrum or a float (grey).
+    Color get_color(const std::string &name, std::optional<Color> def = {}) const;
+    Transform get_transform(const std::string &name, std::optional<Transform> def = {}) const;
+    /// A colour parameter that may also be a nested texture; values become constant textures.
+    std::shared_ptr<Texture> get_texture(const std::string &name,
+                                         std::optional<Color> def = {}) const;
+
+    /// Nested objects of one kind, in file order; marks them used.
+    std::vector<ObjectPtr> take_objects(PluginKind kind) const;
+
+    /// Mitsuba parameters that cannot change radiant's image: read and ignored.
+    void ignore(std::initializer_list<const char *> names) const;
+    /// Mitsuba parameters radiant lacks: using them is an error "not supported yet".
+    void unsupported(std::initializer_list<const char *> names) const;
+
+    /// Throws (or, when lenient, reports through `warn`) for every entry nobody read.
+    void check_unused(bool lenient, const std::function<void(const std::string &)> &warn) const;
+
+    /// An Error located at entry `name` (or at the object when absent), naming the plugin.
+    Error error(const std::string &name, const std::string &msg) const;
+
+private:
+    const Property *find(const std::string &name) const;
+    const Property &require(const std::string &name, PropertyType t) const;
+
+    std::string m_plugin;
+    SourceLocation m_loc;
+    std::vector<Property> m_entries;
+    mutable std::vector<std::string> m_unsupported;
+    int m_unnamed = 0;
+};
+
+} // namespace radiant

@@ -1,0 +1,69 @@
+// The scene: every object of a scene file, the Embree BVH over its shapes and the
+// emitter-sampling table.
+#pragma once
+
+#include "radiant/emitter.h"
+#include "radiant/integrator.h"
+#include "radiant/interaction.h"
+#include "radiant/discrete.h"
+#include "radiant/sensor.h"
+#include "radiant/shape.h"
+
+#include <memory>
+#include <vector>
+
+namespace radiant {
+
+/// The objects a scene file declares, before acceleration structures exist.
+struct SceneObjects {
+    std::shared_ptr<Integrator> integrator;
+    std::shared_ptr<Sensor> sensor;
+    std::vector<std::shared_ptr<Shape>> shapes;
+    std::vector<std::shared_ptr<Emitter>> emitters;
+};
+
+class Scene {
+public:
+    /// Builds the BVH and the emitter table. The scene keeps the objects alive.
+    explicit Scene(SceneObjects objects);
+    ~Scene();
+    Scene(const Scene &) = delete;
+    Scene &operator=(const Scene &) = delete;
+
+    /// Closest hit along the ray; `is_valid()` is false on a miss.
+    SurfaceInteraction ray_intersect(const Ray &ray) const;
+    /// Whether anything blocks the ray within (tmin, tmax).
+    bool ray_test(const Ray &ray) const;
+
+    /// Picks an emitter in proportion to its power; returns it with its probability.
+    std::pair<const Emitter *, float> sample_emitter(float &u) const;
+    float pdf_emitter(const Emitter *e) const;
+    /// Picks an emitter and a point on it; returns the sample (pdf includes the pick) and
+    /// radiance/pdf, zero when occluded and `test_visibility` is set.
+    std::pair<DirectionSample, Color> sample_emitter_direction(const SurfaceInteraction &ref,
+                                                               Point2f u,
+                                                               bool test_visibility) const;
+    /// Solid-angle density of `sample_emitter_direction` for a point found by a ray.
+    float pdf_emitter_direction(const SurfaceInteraction &ref, const DirectionSample &ds,
+                                const Emitter *e) const;
+    /// Radiance of the infinite emitters along an escaping ray.
+    Color eval_environment(const Ray &ray) const;
+    /// Density of the environment emitters for an escaping direction (pick included).
+    float pdf_environment(Vector3f d) const;
+
+    const std::vector<std::shared_ptr<Shape>> &shapes() const { return m_obj.shapes; }
+    const std::vector<std::shared_ptr<Emitter>> &emitters() const { return m_obj.emitters; }
+    Sensor &sensor() const { return *m_obj.sensor; }
+    Integrator &integrator() const { return *m_obj.integrator; }
+    const BoundingBox &bbox() const { return m_bbox; }
+
+private:
+    SceneObjects m_obj;
+    std::vector<const Emitter *> m_environment;
+    DiscreteDistribution m_emitter_distr;
+    BoundingBox m_bbox;
+    struct Embree;
+    std::unique_ptr<Embree> m_embree;
+};
+
+} // namespace radiant

@@ -1,0 +1,73 @@
+// Shape interface. A shape is either a triangle mesh (see mesh.h), which Embree intersects
+// itself, or an analytic shape that answers bounds and ray queries per primitive.
+#pragma once
+
+#include "radiant/emitter.h"
+#include "radiant/interaction.h"
+#include "radiant/object.h"
+#include "radiant/properties.h"
+
+#include <memory>
+#include <vector>
+
+namespace radiant {
+
+class BSDF;
+class Mesh;
+
+struct PositionSample {
+    Point3f p;
+    Normal3f n;
+    Point2f uv;
+    /// Density per unit area.
+    float pdf = 0;
+};
+
+/// A plain triangle list in world space; what `Shape::to_mesh` hands out.
+struct TriangleMesh {
+    std::vector<Point3f> positions;
+    std::vector<uint32_t> indices;
+    std::vector<Normal3f> normals;
+    std::vector<Point2f> uvs;
+};
+
+class Shape : public Object {
+public:
+    static constexpr PluginKind Kind = PluginKind::Shape;
+    PluginKind kind() const override { return Kind; }
+
+    /// Takes the nested bsdf and emitter; call from every shape constructor.
+    explicit Shape(const Properties &props);
+
+    /// This shape as a triangle mesh handled by Embree, or null for analytic shapes.
+    virtual const Mesh *as_mesh() const { return nullptr; }
+    /// Number of primitives (Embree user geometry items) of an analytic shape.
+    virtual uint32_t primitive_count() const { return 1; }
+    virtual BoundingBox bbox() const = 0;
+    /// Ray test for analytic shapes: returns the hit distance in (ray.tmin, ray.tmax) or Inf.
+    virtual float intersect(const Ray &ray, uint32_t prim) const { return Inf; }
+    /// Completes a hit at distance `t` (with Embree's barycentrics `uv` for meshes).
+    virtual SurfaceInteraction compute_surface_interaction(const Ray &ray, float t, uint32_t prim,
+                                                           Point2f uv) const = 0;
+    /// Samples a point uniformly by area.
+    virtual PositionSample sample_position(Point2f u) const = 0;
+    /// Samples a point as seen from `ref`; the default converts `sample_position` to solid angle.
+    virtual DirectionSample sample_direction(const SurfaceInteraction &ref, Point2f u) const;
+    /// Solid-angle density of `sample_direction`.
+    virtual float pdf_direction(const SurfaceInteraction &ref, const DirectionSample &ds) const;
+    virtual float surface_area() const = 0;
+    /// A triangle mesh of the shape in world space (radiosity meshes from it).
+    virtual TriangleMesh to_mesh() const = 0;
+
+    const BSDF *bsdf() const { return m_bsdf.get(); }
+    const Emitter *emitter() const { return m_emitter.get(); }
+    Emitter *emitter() { return m_emitter.get(); }
+    /// Gives the shape its default BSDF when the file named none.
+    void set_bsdf(std::shared_ptr<BSDF> bsdf) { m_bsdf = std::move(bsdf); }
+
+private:
+    std::shared_ptr<BSDF> m_bsdf;
+    std::shared_ptr<Emitter> m_emitter;
+};
+
+} // namespace radiant

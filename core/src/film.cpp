@@ -1,0 +1,101 @@
+#include "radiant/film.h"
+#include "radiant/plugin.h"
+
+#include <cmath>
+
+namespace radiant {
+
+ImageBlock::ImageBlock(int ox, int oy, int w, int h, const ReconstructionFilter *filter,
+                       bool moments)
+    : m_ox(ox), m_oy(oy), m_w(w), m_h(h), m_filter(filter) {
+    m_border = filter ? int(std::ceil(filter->radius() - 0.5f)) : 0;
+    m_channels = moments ? 7 : 4;
+    m_data.assign(size_t(w + 2 * m_border) * (h + 2 * m_border) * m_channels, 0.f);
+}
+
+void ImageBlock::put(Point2f pos, Color value) {
+    // Pixel (i, j) has its centre at (i + 0.5, j + 0.5); the sample reaches every pixel whose
+    // centre lies within the filter radius.
+    float r = m_filter->radius();
+    int x0 = int(std::ceil(pos.x - 0.5f - r)), x1 = int(std::floor(pos.x - 0.5f + r));
+    int y0 = int(std::ceil(pos.y - 0.5f - r)), y1 = int(std::floor(pos.y - 0.5f + r));
+    int bw = m_w + 2 * m_border;
+    float wx[32], wy[32];
+    x0 = std::max(x0, m_ox - m_border), x1 = std::min(x1, m_ox + m_w + m_border - 1);
+    y0 = std::max(y0, m_oy - m_border), y1 = std::min(y1, m_oy + m_h + m_border - 1);
+    if (x1 - x0 >= 32 || y1 - y0 >= 32 || x1 < x0 || y1 < y0) return;
+    for (int x = x0; x <= x1; ++x) wx[x - x0] = m_filter->eval(x + 0.5f - pos.x);
+    for (int y = y0; y <= y1; ++y) wy[y - y0] = m_filter->eval(y + 0.5f - pos.y);
+    for (int y = y0; y <= y1; ++y) {
+        for (int x = x0; x <= x1; ++x) {
+            float w = wx[x - x0] * wy[y - y0];
+            if (w == 0) continue;
+            float *px = &m_data[(size_t(y - m_oy + m_border) * bw + (x - m_ox + m_border)) *
+                                m_channels];
+            px[0] += w * value.r, px[1] += w * value.g, px[2] += w * value.b, px[3] += w;
+            if (m_channels == 7)
+                px[4] += w * value.r * value.r, px[5] += w * value.g * value.g,
+                    px[6] += w * value.b * value.b;
+        }
+    }
+}
+
+Film::Film(const Properties &props) {
+    m_width = int(props.get_int("width", 768));
+    m_height = int(props.get_int("height", 576));
+    if (m_width <= 0 || m_height <= 0 || m_width > 65536 || m_height > 65536)
+        throw props.error("width", fmt::format("film size {}x{} is invalid", m_width, m_height));
+    for (auto &obj : props.take_objects(PluginKind::Filter)) {
+        if (m_filter) throw props.error("", "a film takes at most one <rfilter>");
+        m_filter = std::static_pointer_cast<ReconstructionFilter>(obj);
+    }
+    if (!m_filter)
+        m_filter = std::static_pointer_cast<ReconstructionFilter>(PluginRegistry::instance().create(
+            "gaussian", PluginKind::Filter, Properties("gaussian", props.location())));
+    if (m_filter->radius() > 15)
+        throw props.error("", "reconstruction filters wider than 15 pixels are not supported");
+}
+
+void Film::prepare(bool moments) {
+    m_moments = moments;
+    m_data.assign(size_t(m_width) * m_height * (moments ? 7 : 4), 0.0);
+}
+
+std::unique_ptr<ImageBlock> Film::create_block(int ox, int oy, int w, int h) const {
+    return std::make_unique<ImageBlock>(ox, oy, w, h, m_filter.get(), m_moments);
+}
+
+void Film::put_block(const ImageBlock &b) {
+    int bw = b.m_w + 2 * b.m_border, bh = b.m_h + 2 * b.m_border, c = b.m_channels;
+    for (int y = 0; y < bh; ++y) {
+        int fy = b.m_oy - b.m_border + y;
+        if (fy < 0 || fy >= m_height) continue;
+        for (int x = 0; x < bw; ++x) {
+            int fx = b.m_ox - b.m_border + x;
+            if (fx < 0 || fx >= m_width) continue;
+            const float *src = &b.m_data[(size_t(y) * bw + x) * c];
+            double *dst = &m_data[(size_t(fy) * m_width + fx) * c];
+            for (int k = 0; k < c; ++k) dst[k] += src[k];
+        }
+    }
+}
+
+Image Film::develop() const {
+    Image img;
+    img.width = m_width, img.height = m_height;
+    img.channels = {"R", "G", "B"};
+    if (m_moments) img.channels.insert(img.channels.end(), {"m2.R", "m2.G", "m2.B"});
+    size_t c = m_moments ? 7 : 4, oc = img.channels.size();
+    img.data.resize(size_t(m_width) * m_height * oc);
+    for (size_t i = 0; i < size_t(m_width) * m_height; ++i) {
+        const double *src = &m_data[i * c];
+        double inv = src[3] > 0 ? 1.0 / src[3] : 0.0;
+        float *dst = &img.data[i * oc];
+        for (int k = 0; k < 3; ++k) dst[k] = float(src[k] * inv);
+        if (m_moments)
+            for (int k = 0; k < 3; ++k) dst[3 + k] = float(src[4 + k] * inv);
+    }
+    return img;
+}
+
+} // namespace radiant

@@ -1,0 +1,124 @@
+#include "radiant/mesh.h"
+#include "radiant/logging.h"
+#include "radiant/warp.h"
+
+namespace radiant {
+
+Mesh::Mesh(const Properties &props) : Shape(props) {}
+
+void Mesh::set_geometry(TriangleMesh mesh, const Transform &to_world, bool flip_normals) {
+    m_flip = flip_normals;
+    m_positions.resize(mesh.positions.size());
+    for (size_t i = 0; i < mesh.positions.size(); ++i)
+        m_positions[i] = to_world.apply_point(mesh.positions[i]);
+    if (!mesh.normals.empty()) {
+        if (mesh.normals.size() != mesh.positions.size())
+            fail("mesh has {} normals for {} vertices", mesh.normals.size(),
+                 mesh.positions.size());
+        m_normals.resize(mesh.normals.size());
+        for (size_t i = 0; i < mesh.normals.size(); ++i) {
+            Normal3f n = to_world.apply_normal(mesh.normals[i]);
+            float len = norm(n);
+            m_normals[i] = len > 0 && std::isfinite(len) ? n / len : Normal3f(0, 0, 0);
+        }
+    }
+    if (!mesh.uvs.empty() && mesh.uvs.size() != mesh.positions.size())
+        fail("mesh has {} texture coordinates for {} vertices", mesh.uvs.size(),
+             mesh.positions.size());
+    m_uvs = std::move(mesh.uvs);
+
+    // Keep only triangles that can be hit and sampled; Embree and the area table need that.
+    size_t dropped_nan = 0, dropped_area = 0;
+    std::vector<float> areas;
+    m_indices.clear();
+    for (size_t f = 0; f + 2 < mesh.indices.size(); f += 3) {
+        uint32_t i0 = mesh.indices[f], i1 = mesh.indices[f + 1], i2 = mesh.indices[f + 2];
+        if (i0 >= m_positions.size() || i1 >= m_positions.size() || i2 >= m_positions.size())
+            fail("mesh face {} has a vertex index out of range", f / 3);
+        Point3f p0 = m_positions[i0], p1 = m_positions[i1], p2 = m_positions[i2];
+        if (!all_finite(p0) || !all_finite(p1) || !all_finite(p2)) {
+            ++dropped_nan;
+            continue;
+        }
+        float area = 0.5f * norm(cross(p1 - p0, p2 - p0));
+        if (!(area > 0) || !std::isfinite(area)) {
+            ++dropped_area;
+            continue;
+        }
+        m_indices.insert(m_indices.end(), {i0, i1, i2});
+        areas.push_back(area);
+        m_bbox.expand(p0), m_bbox.expand(p1), m_bbox.expand(p2);
+    }
+    if (dropped_nan + dropped_area > 0)
+        warn("mesh: dropped {} triangle(s) with non-finite vertices and {} with zero area",
+             dropped_nan, dropped_area);
+    m_area_distr = DiscreteDistribution(areas);
+    m_area = m_area_distr.sum();
+}
+
+SurfaceInteraction Mesh::compute_surface_interaction(const Ray &ray, float t, uint32_t prim,
+                                                     Point2f uv) const {
+    const uint32_t *idx = &m_indices[3 * prim];
+    Point3f p0 = m_positions[idx[0]], p1 = m_positions[idx[1]], p2 = m_positions[idx[2]];
+    float b1 = uv.x, b2 = uv.y, b0 = 1 - b1 - b2;
+    SurfaceInteraction si;
+    si.t = t;
+    // The barycentric point lies on the triangle; its rounding error is bounded as in pbrt-v4.
+    si.p = p0 * b0 + p1 * b1 + p2 * b2;
+    si.p_error = (abs(p0 * b0) + abs(p1 * b1) + abs(p2 * b2)) * gamma_bound(7);
+    Normal3f n = normalize(cross(p1 - p0, p2 - p0));
+    if (m_flip) n = -n;
+    si.n = n;
+    Normal3f ns = n;
+    if (!m_normals.empty()) {
+        Normal3f interp = m_normals[idx[0]] * b0 + m_normals[idx[1]] * b1 + m_normals[idx[2]] * b2;
+        float len = norm(interp);
+        if (len > 0) ns = interp / len;
+        if (m_flip) ns = -ns;
+    }
+    si.sh_frame = Frame(ns);
+    if (!m_uvs.empty())
+        si.uv = m_uvs[idx[0]] * b0 + m_uvs[idx[1]] * b1 + m_uvs[idx[2]] * b2;
+    else
+        si.uv = {b1, b2};
+    si.prim_index = prim;
+    si.shape = this;
+    si.wi = si.to_local(-ray.d);
+    return si;
+}
+
+PositionSample Mesh::sample_position(Point2f u) const {
+    PositionSample ps;
+    if (m_area_distr.empty()) return ps;
+    float ux = u.x;
+    uint32_t prim = m_area_distr.sample(ux);
+    Point2f b = warp::square_to_uniform_triangle({ux, u.y});
+    const uint32_t *idx = &m_indices[3 * prim];
+    Point3f p0 = m_positions[idx[0]], p1 = m_positions[idx[1]], p2 = m_positions[idx[2]];
+    ps.p = p0 * (1 - b.x - b.y) + p1 * b.x + p2 * b.y;
+    ps.n = normalize(cross(p1 - p0, p2 - p0));
+    if (m_flip) ps.n = -ps.n;
+    if (!m_uvs.empty())
+        ps.uv = m_uvs[idx[0]] * (1 - b.x - b.y) + m_uvs[idx[1]] * b.x + m_uvs[idx[2]] * b.y;
+    else
+        ps.uv = b;
+    ps.pdf = 1.f / m_area;
+    return ps;
+}
+
+TriangleMesh Mesh::to_mesh() const {
+    TriangleMesh m{m_positions, m_indices, m_normals, m_uvs};
+    if (m_flip)
+        for (size_t f = 0; f < m.indices.size(); f += 3) std::swap(m.indices[f + 1], m.indices[f + 2]);
+    if (m_flip)
+        for (Normal3f &n : m.normals) n = -n;
+    return m;
+}
+
+float Mesh::bytes_per_triangle() const {
+    size_t bytes = m_positions.size() * sizeof(Point3f) + m_indices.size() * sizeof(uint32_t) +
+                   m_normals.size() * sizeof(Normal3f) + m_uvs.size() * sizeof(Point2f);
+    return m_indices.empty() ? 0.f : float(bytes) / float(triangle_count());
+}
+
+} // namespace radiant

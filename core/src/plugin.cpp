@@ -1,0 +1,163 @@
+#include "radiant/plugin.h"
+#include "radiant/logging.h"
+
+#include <dlfcn.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <set>
+
+namespace fs = std::filesystem;
+
+namespace radiant {
+
+static constexpr const char *EntryPoint = "radiant_plugin_info";
+
+PluginRegistry &PluginRegistry::instance() {
+    static PluginRegistry registry;
+    return registry;
+}
+
+PluginRegistry::PluginRegistry() { set_search_path({}); }
+
+void PluginRegistry::set_search_path(const std::vector<fs::path> &extra) {
+    std::lock_guard lock(m_mutex);
+    m_path = extra;
+    if (const char *env = std::getenv("RADIANT_PLUGIN_PATH")) {
+        std::string s = env;
+        for (size_t start = 0; start <= s.size();) {
+            size_t end = s.find(':', start);
+            if (end == std::string::npos) end = s.size();
+            if (end > start) m_path.emplace_back(s.substr(start, end - start));
+            start = end + 1;
+        }
+    }
+    std::error_code ec;
+    fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+    if (!ec) m_path.push_back(exe.parent_path().parent_path() / "lib" / "radiant" / "plugins");
+}
+
+static size_t edit_distance(const std::string &a, const std::string &b) {
+    std::vector<size_t> row(b.size() + 1);
+    for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
+    for (size_t i = 1; i <= a.size(); ++i) {
+        size_t diag = row[0];
+        row[0] = i;
+        for (size_t j = 1; j <= b.size(); ++j) {
+            size_t up = row[j];
+            row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] != b[j - 1])});
+            diag = up;
+        }
+    }
+    return row[b.size()];
+}
+
+/// Plugin names (file stems) found on the path.
+static std::set<std::string> available(const std::vector<fs::path> &path) {
+    std::set<std::string> names;
+    for (const fs::path &dir : path) {
+        std::error_code ec;
+        for (auto &entry : fs::directory_iterator(dir, ec))
+            if (entry.path().extension() == ".so") names.insert(entry.path().stem().string());
+    }
+    return names;
+}
+
+const PluginInfo *PluginRegistry::open(const fs::path &file, const std::string &name) {
+    void *handle = dlopen(file.c_str(), RTLD_NOW | RTLD_LOCAL);
+    if (!handle) throw Error(fmt::format("cannot open plugin '{}': {}", file.string(), dlerror()));
+    auto entry = reinterpret_cast<const PluginInfo *(*)()>(dlsym(handle, EntryPoint));
+    if (!entry)
+        throw Error(fmt::format("'{}' is not a radiant plugin (it has no {} entry point)",
+                                file.string(), EntryPoint));
+    const PluginInfo *info = entry();
+    if (info->abi_version != PluginAbiVersion)
+        throw Error(fmt::format("plugin '{}' ({}) was built for plugin ABI {}, this radiant has "
+                                "ABI {}; rebuild the plugin",
+                                name, file.string(), info->abi_version, PluginAbiVersion));
+    // Libraries stay open for the life of the process: objects created by them use their code.
+    return info;
+}
+
+const PluginInfo &PluginRegistry::get(const std::string &name, PluginKind kind) {
+    std::lock_guard lock(m_mutex);
+    const PluginInfo *info = nullptr;
+    for (const Entry &e : m_loaded)
+        if (e.name == name) info = e.info;
+    if (!info) {
+        for (const fs::path &dir : m_path) {
+            fs::path file = dir / (name + ".so");
+            if (fs::exists(file)) {
+                info = open(file, name);
+                m_loaded.push_back({name, info});
+                break;
+            }
+        }
+    }
+    if (!info) {
+        std::string msg = fmt::format("unknown plugin '{}'", name);
+        std::vector<std::pair<size_t, std::string>> close;
+        for (const std::string &n : available(m_path)) close.push_back({edit_distance(name, n), n});
+        std::sort(close.begin(), close.end());
+        if (!close.empty() && close.front().first <= std::max<size_t>(2, name.size() / 2)) {
+            msg += "; did you mean";
+            for (size_t i = 0; i < close.size() && i < 3 && close[i].first <= close[0].first + 1;
+                 ++i)
+                msg += (i ? ", '" : " '") + close[i].second + "'";
+            msg += "?";
+        }
+        msg += "; searched";
+        for (size_t i = 0; i < m_path.size(); ++i) msg += (i ? ", " : " ") + m_path[i].string();
+        if (m_path.empty()) msg += " no folders";
+        throw Error(msg);
+    }
+    if (info->kind != kind)
+        throw Error(fmt::format("plugin '{}' is a {} plugin and cannot be used as a <{}>", name,
+                                kind_tag(info->kind), kind_tag(kind)));
+    return *info;
+}
+
+ObjectPtr PluginRegistry::create(const std::string &name, PluginKind kind,
+                                 const Properties &props, const std::string &id) {
+    const PluginInfo *info;
+    try {
+        info = &get(name, kind);
+    } catch (const Error &e) {
+        throw Error(e.message(), props.location());
+    }
+    ObjectPtr obj;
+    try {
+        obj = info->factory(props);
+    } catch (const Error &e) {
+        if (!e.location().empty() || !e.plugin().empty()) throw;
+        throw Error(e.message(), props.location(), name);
+    }
+    obj->set_identity(name, id);
+    props.check_unused(m_lenient, [](const std::string &msg) { warn("{}", msg); });
+    return obj;
+}
+
+std::vector<PluginInfo> PluginRegistry::list_all() {
+    std::vector<PluginInfo> out;
+    for (const std::string &name : available(m_path)) {
+        try {
+            for (const fs::path &dir : m_path)
+                if (fs::exists(dir / (name + ".so"))) {
+                    out.push_back(*open(dir / (name + ".so"), name));
+                    break;
+                }
+        } catch (const Error &e) {
+            warn("{}", e.what());
+        }
+    }
+    return out;
+}
+
+std::vector<std::string> PluginRegistry::loaded() const {
+    std::lock_guard lock(m_mutex);
+    std::vector<std::string> names;
+    for (const Entry &e : m_loaded) names.push_back(e.name);
+    return names;
+}
+
+} // namespace radiant

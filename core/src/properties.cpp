@@ -1,0 +1,145 @@
+#include "radiant/properties.h"
+#include "radiant/texture.h"
+
+#include <algorithm>
+
+namespace radiant {
+
+const char *type_name(PropertyType t) {
+    switch (t) {
+    case PropertyType::Bool: return "boolean";
+    case PropertyType::Integer: return "integer";
+    case PropertyType::Float: return "float";
+    case PropertyType::String: return "string";
+    case PropertyType::Point: return "point";
+    case PropertyType::Vector: return "vector";
+    case PropertyType::Color: return "rgb";
+    case PropertyType::Transform: return "transform";
+    case PropertyType::Object: return "object";
+    }
+    return "?";
+}
+
+Error Properties::error(const std::string &name, const std::string &msg) const {
+    const Property *p = find(name);
+    return Error(msg, p ? p->loc : m_loc, m_plugin);
+}
+
+void Properties::set(Property p) {
+    if (const Property *old = find(p.name))
+        throw Error(fmt::format("parameter '{}' is given twice (first at {})", p.name,
+                                old->loc.str()),
+                    p.loc, m_plugin);
+    m_entries.push_back(std::move(p));
+}
+
+void Properties::set_object(std::string name, ObjectPtr obj, SourceLocation loc) {
+    if (name.empty()) name = fmt::format("_arg_{}", m_unnamed++);
+    set(Property{std::move(name), PropertyType::Object, std::move(obj), std::move(loc)});
+}
+
+const Property *Properties::find(const std::string &name) const {
+    for (const Property &p : m_entries)
+        if (p.name == name) return &p;
+    return nullptr;
+}
+
+const Property &Properties::require(const std::string &name, PropertyType t) const {
+    const Property *p = find(name);
+    if (!p) throw Error(fmt::format("missing required parameter '{}'", name), m_loc, m_plugin);
+    if (p->type != t)
+        throw Error(fmt::format("parameter '{}' has type {}, expected {}", name,
+                                type_name(p->type), type_name(t)),
+                    p->loc, m_plugin);
+    p->used = true;
+    return *p;
+}
+
+#define RADIANT_GETTER(Ret, method, PType, Stored)                                             \
+    Ret Properties::method(const std::string &name, std::optional<Ret> def) const {            \
+        if (!has(name) && def) return *def;                                                    \
+        return Ret(std::get<Stored>(require(name, PType).value));                              \
+    }
+RADIANT_GETTER(bool, get_bool, PropertyType::Bool, bool)
+RADIANT_GETTER(int64_t, get_int, PropertyType::Integer, int64_t)
+RADIANT_GETTER(std::string, get_string, PropertyType::String, std::string)
+RADIANT_GETTER(Point3f, get_point, PropertyType::Point, Vector3f)
+RADIANT_GETTER(Vector3f, get_vector, PropertyType::Vector, Vector3f)
+RADIANT_GETTER(Transform, get_transform, PropertyType::Transform, Transform)
+#undef RADIANT_GETTER
+
+float Properties::get_float(const std::string &name, std::optional<float> def) const {
+    const Property *p = find(name);
+    if (!p && def) return *def;
+    if (p && p->type == PropertyType::Integer) {
+        p->used = true;
+        return float(std::get<int64_t>(p->value));
+    }
+    return float(std::get<double>(require(name, PropertyType::Float).value));
+}
+
+Color Properties::get_color(const std::string &name, std::optional<Color> def) const {
+    const Property *p = find(name);
+    if (!p && def) return *def;
+    if (p && (p->type == PropertyType::Float || p->type == PropertyType::Integer))
+        return Color(get_float(name));
+    return std::get<Color>(require(name, PropertyType::Color).value);
+}
+
+std::shared_ptr<Texture> Properties::get_texture(const std::string &name,
+                                                 std::optional<Color> def) const {
+    const Property *p = find(name);
+    if (p && p->type == PropertyType::Object) {
+        p->used = true;
+        auto tex = std::dynamic_pointer_cast<Texture>(std::get<ObjectPtr>(p->value));
+        if (!tex)
+            throw Error(fmt::format("parameter '{}' expects a texture or a colour, got a <{}>",
+                                    name, kind_tag(std::get<ObjectPtr>(p->value)->kind())),
+                        p->loc, m_plugin);
+        return tex;
+    }
+    return std::make_shared<ConstantTexture>(get_color(name, def));
+}
+
+std::vector<ObjectPtr> Properties::take_objects(PluginKind kind) const {
+    std::vector<ObjectPtr> out;
+    for (const Property &p : m_entries) {
+        if (p.type != PropertyType::Object) continue;
+        const ObjectPtr &obj = std::get<ObjectPtr>(p.value);
+        if (obj->kind() != kind) continue;
+        p.used = true;
+        out.push_back(obj);
+    }
+    return out;
+}
+
+void Properties::ignore(std::initializer_list<const char *> names) const {
+    for (const char *n : names)
+        if (const Property *p = find(n)) p->used = true;
+}
+
+void Properties::unsupported(std::initializer_list<const char *> names) const {
+    for (const char *n : names) m_unsupported.emplace_back(n);
+}
+
+void Properties::check_unused(bool lenient,
+                              const std::function<void(const std::string &)> &warn) const {
+    for (const Property &p : m_entries) {
+        if (p.used) continue;
+        std::string msg;
+        bool is_unsupported = std::find(m_unsupported.begin(), m_unsupported.end(), p.name) !=
+                              m_unsupported.end();
+        if (is_unsupported)
+            msg = fmt::format("parameter '{}' is not supported yet", p.name);
+        else if (p.type == PropertyType::Object)
+            msg = fmt::format("a nested <{}> is not accepted here",
+                              kind_tag(std::get<ObjectPtr>(p.value)->kind()));
+        else
+            msg = fmt::format("unknown parameter '{}'", p.name);
+        Error err(msg, p.loc, m_plugin);
+        if (!lenient) throw err;
+        warn(err.what());
+    }
+}
+
+} // namespace radiant

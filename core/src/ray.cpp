@@ -1,0 +1,37 @@
+#include "radiant/ray.h"
+#include "radiant/bsdf.h"
+#include "radiant/interaction.h"
+#include "radiant/shape.h"
+
+#include <cmath>
+
+namespace radiant {
+
+Point3f offset_ray_origin(Point3f p, Vector3f p_error, Normal3f n, Vector3f w) {
+    float d = dot(abs(n), p_error);
+    Vector3f offset = n * d;
+    if (dot(w, n) < 0) offset = -offset;
+    Point3f po = p + offset;
+    // Round away from p so that the offset survives the addition's rounding.
+    for (int i = 0; i < 3; ++i) {
+        if (offset[i] > 0) po[i] = std::nextafter(po[i], Inf);
+        else if (offset[i] < 0) po[i] = std::nextafter(po[i], -Inf);
+    }
+    return po;
+}
+
+const BSDF *SurfaceInteraction::bsdf() const { return shape ? shape->bsdf() : nullptr; }
+const Emitter *SurfaceInteraction::emitter() const { return shape ? shape->emitter() : nullptr; }
+
+Ray SurfaceInteraction::spawn_ray(Vector3f d) const {
+    return Ray(offset_ray_origin(p, p_error, n, d), d);
+}
+
+Ray SurfaceInteraction::spawn_ray_to(Point3f target) const {
+    Point3f o = offset_ray_origin(p, p_error, n, target - p);
+    Vector3f d = target - o;
+    // The shadow ray stops slightly before the target so it does not hit the target's surface.
+    return Ray(o, d, 0, 1 - 1e-4f);
+}
+
+} // namespace radiant

@@ -1,0 +1,38 @@
+#include "radiant/shape.h"
+#include "radiant/bsdf.h"
+
+namespace radiant {
+
+Shape::Shape(const Properties &props) {
+    for (auto &obj : props.take_objects(PluginKind::BSDF)) {
+        if (m_bsdf) throw props.error("", "a shape takes at most one <bsdf>");
+        m_bsdf = std::static_pointer_cast<BSDF>(obj);
+    }
+    for (auto &obj : props.take_objects(PluginKind::Emitter)) {
+        if (m_emitter) throw props.error("", "a shape takes at most one <emitter>");
+        m_emitter = std::static_pointer_cast<Emitter>(obj);
+    }
+}
+
+DirectionSample Shape::sample_direction(const SurfaceInteraction &ref, Point2f u) const {
+    PositionSample ps = sample_position(u);
+    DirectionSample ds;
+    ds.p = ps.p, ds.n = ps.n, ds.uv = ps.uv;
+    Vector3f d = ps.p - ref.p;
+    float dist2 = squared_norm(d);
+    ds.dist = std::sqrt(dist2);
+    if (ds.dist == 0 || ps.pdf == 0) return ds;
+    ds.d = d / ds.dist;
+    float cos = absdot(ds.d, ps.n);
+    ds.pdf = cos > 0 ? ps.pdf * dist2 / cos : 0;
+    return ds;
+}
+
+float Shape::pdf_direction(const SurfaceInteraction &ref, const DirectionSample &ds) const {
+    float area = surface_area();
+    float cos = absdot(ds.d, ds.n);
+    if (area <= 0 || cos == 0) return 0;
+    return ds.dist * ds.dist / (cos * area);
+}
+
+} // namespace radiant

@@ -1,0 +1,104 @@
+// Unidirectional path tracer (Mitsuba 3 `path`): next-event estimation and BSDF sampling
+// combined by multiple importance sampling (power heuristic), with Russian roulette.
+#include "radiant/bsdf.h"
+#include "radiant/integrator.h"
+#include "radiant/plugin.h"
+#include "radiant/sampler.h"
+#include "radiant/scene.h"
+
+#include <limits>
+
+namespace radiant {
+
+class PathIntegrator final : public SamplingIntegrator {
+public:
+    explicit PathIntegrator(const Properties &props) {
+        int64_t max_depth = props.get_int("max_depth", -1);
+        int64_t rr_depth = props.get_int("rr_depth", 5);
+        if (max_depth < -1) throw props.error("max_depth", "max_depth must be -1 or at least 0");
+        if (rr_depth <= 0) throw props.error("rr_depth", "rr_depth must be positive");
+        // -1 means unbounded; 1 shows only emitters seen directly, 2 adds direct light.
+        m_max_depth = max_depth < 0 ? std::numeric_limits<uint32_t>::max() : uint32_t(max_depth);
+        m_rr_depth = uint32_t(rr_depth);
+        m_hide_emitters = props.get_bool("hide_emitters", false);
+    }
+
+    Color Li(const Scene &scene, Sampler &sampler, const Ray &primary) const override {
+        if (m_max_depth == 0) return {};
+        const BSDFContext ctx;
+        Ray ray = primary;
+        Color L, beta(1.f);
+        float eta = 1, prev_pdf = 1;
+        bool prev_delta = true;
+        SurfaceInteraction prev;
+        for (uint32_t depth = 0;; ++depth) {
+            SurfaceInteraction si = scene.ray_intersect(ray);
+
+            // Emission found by the previous BSDF sample (or seen by the camera).
+            if (!(m_hide_emitters && depth == 0)) {
+                if (!si.is_valid()) {
+                    Color Le = scene.eval_environment(ray);
+                    if (!Le.is_black()) {
+                        float w = prev_delta ? 1 : mis(prev_pdf, scene.pdf_environment(ray.d));
+                        L += beta * Le * w;
+                    }
+                } else if (const Emitter *em = si.emitter()) {
+                    Color Le = em->eval(si);
+                    if (!Le.is_black()) {
+                        float w = 1;
+                        if (!prev_delta) {
+                            DirectionSample ds;
+                            ds.p = si.p, ds.n = si.n, ds.d = ray.d, ds.dist = si.t;
+                            w = mis(prev_pdf, scene.pdf_emitter_direction(prev, ds, em));
+                        }
+                        L += beta * Le * w;
+                    }
+                }
+            }
+            if (!si.is_valid() || depth + 1 >= m_max_depth) break;
+            const BSDF *bsdf = si.bsdf();
+
+            // Next-event estimation.
+            if (bsdf->flags() & Smooth) {
+                auto [ds, em_weight] = scene.sample_emitter_direction(si, sampler.next_2d(), true);
+                if (!em_weight.is_black()) {
+                    Vector3f wo = si.to_local(ds.d);
+                    Color f = bsdf->eval(ctx, si, wo);
+                    float w = ds.delta ? 1 : mis(ds.pdf, bsdf->pdf(ctx, si, wo));
+                    L += beta * f * em_weight * w;
+                }
+            }
+
+            // Continue the path by sampling the BSDF.
+            float u1 = sampler.next_1d();
+            auto [bs, weight] = bsdf->sample(ctx, si, u1, sampler.next_2d());
+            if (weight.is_black() || bs.pdf <= 0) break;
+            beta *= weight;
+            eta *= bs.eta;
+            prev = si;
+            prev_pdf = bs.pdf;
+            prev_delta = bs.sampled_flags & Delta;
+            ray = si.spawn_ray(si.to_world(bs.wo));
+
+            if (depth + 1 >= m_rr_depth) {
+                float q = std::min(beta.max_value() * eta * eta, 0.95f);
+                if (sampler.next_1d() >= q) break;
+                beta = beta / q;
+            }
+        }
+        return L;
+    }
+
+private:
+    static float mis(float a, float b) {
+        a *= a, b *= b;
+        return a + b > 0 ? a / (a + b) : 0;
+    }
+
+    uint32_t m_max_depth, m_rr_depth;
+    bool m_hide_emitters;
+};
+
+} // namespace radiant
+
+RADIANT_EXPORT_PLUGIN(radiant::PathIntegrator, "Path tracer with MIS and Russian roulette")

@@ -1,0 +1,1 @@
+radiant_add_plugin(diffuse SOURCES diffuse.cpp)

@@ -1,0 +1,7 @@
+add_subdirectory(shapes)
+add_subdirectory(emitters)
+add_subdirectory(sensors)
+add_subdirectory(films)
+add_subdirectory(filters)
+add_subdirectory(samplers)
+add_subdirectory(textures)

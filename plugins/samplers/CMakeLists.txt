@@ -1,0 +1,1 @@
+radiant_add_plugin(independent SOURCES independent.cpp)

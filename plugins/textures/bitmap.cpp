@@ -1,0 +1,94 @@
+// Image texture (Mitsuba 3 `bitmap`), read through OpenImageIO. uv (0,0) is the top-left
+// corner of the image, as in Mitsuba (mesh loaders flip OBJ's v to match).
+#include "radiant/plugin.h"
+#include "radiant/texture.h"
+
+#include <OpenImageIO/imageio.h>
+
+#include <cmath>
+#include <vector>
+
+namespace radiant {
+
+class Bitmap final : public Texture {
+public:
+    explicit Bitmap(const Properties &props) {
+        std::string file = props.get_string("filename");
+        std::string filter = props.get_string("filter_type", "bilinear");
+        std::string wrap = props.get_string("wrap_mode", "repeat");
+        bool raw = props.get_bool("raw", false);
+        props.ignore({"format"});
+        props.unsupported({"to_uv"});
+        if (filter != "bilinear" && filter != "nearest")
+            throw props.error("filter_type", "filter_type must be bilinear or nearest");
+        if (wrap != "repeat" && wrap != "mirror" && wrap != "clamp")
+            throw props.error("wrap_mode", "wrap_mode must be repeat, mirror or clamp");
+        m_nearest = filter == "nearest";
+        m_wrap = wrap == "repeat" ? Wrap::Repeat : wrap == "mirror" ? Wrap::Mirror : Wrap::Clamp;
+
+        auto in = OIIO::ImageInput::open(file);
+        if (!in) throw props.error("filename", fmt::format("cannot read '{}': {}", file,
+                                                           OIIO::geterror()));
+        const OIIO::ImageSpec &spec = in->spec();
+        m_w = spec.width, m_h = spec.height;
+        int nc = spec.nchannels;
+        std::vector<float> data(size_t(m_w) * m_h * nc);
+        if (!in->read_image(0, 0, 0, nc, OIIO::TypeDesc::FLOAT, data.data()))
+            throw props.error("filename", fmt::format("cannot read '{}'", file));
+        // Integer formats hold sRGB-encoded values unless the scene says they are raw.
+        bool srgb = !raw && !spec.format.is_floating_point();
+        m_texels.resize(size_t(m_w) * m_h);
+        for (size_t i = 0; i < m_texels.size(); ++i) {
+            const float *p = &data[i * nc];
+            Color c = nc >= 3 ? Color(p[0], p[1], p[2]) : Color(p[0]);
+            if (srgb)
+                for (int k = 0; k < 3; ++k) c[k] = srgb_to_linear(c[k]);
+            m_texels[i] = c;
+            m_mean += c;
+        }
+        m_mean = m_mean / float(m_texels.size());
+    }
+
+    Color eval(const SurfaceInteraction &si) const override {
+        float x = si.uv.x * m_w, y = si.uv.y * m_h;
+        if (m_nearest) return texel(int(std::floor(x)), int(std::floor(y)));
+        x -= 0.5f, y -= 0.5f;
+        int x0 = int(std::floor(x)), y0 = int(std::floor(y));
+        float fx = x - x0, fy = y - y0;
+        return (texel(x0, y0) * (1 - fx) + texel(x0 + 1, y0) * fx) * (1 - fy) +
+               (texel(x0, y0 + 1) * (1 - fx) + texel(x0 + 1, y0 + 1) * fx) * fy;
+    }
+
+    Color mean() const override { return m_mean; }
+
+private:
+    enum class Wrap { Repeat, Mirror, Clamp };
+
+    static float srgb_to_linear(float v) {
+        return v <= 0.04045f ? v / 12.92f : std::pow((v + 0.055f) / 1.055f, 2.4f);
+    }
+
+    int wrap(int i, int n) const {
+        switch (m_wrap) {
+        case Wrap::Repeat: return ((i % n) + n) % n;
+        case Wrap::Clamp: return std::clamp(i, 0, n - 1);
+        case Wrap::Mirror: {
+            int p = ((i % (2 * n)) + 2 * n) % (2 * n);
+            return p < n ? p : 2 * n - 1 - p;
+        }
+        }
+        return 0;
+    }
+
+    Color texel(int x, int y) const { return m_texels[size_t(wrap(y, m_h)) * m_w + wrap(x, m_w)]; }
+
+    std::vector<Color> m_texels;
+    Color m_mean;
+    int m_w = 0, m_h = 0;
+    bool m_nearest = false;
+    Wrap m_wrap = Wrap::Repeat;
+};
+
+} // namespace radiant
+
+RADIANT_EXPORT_PLUGIN(radiant::Bitmap, "Image texture read through OpenImageIO")
