@@ -21,7 +21,12 @@ target_include_directories(radiant-core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/inclu
 target_compile_definitions(radiant-core PUBLIC RADIANT_VERSION="${PROJECT_VERSION}")
 target_link_libraries(radiant-core
   PUBLIC fmt::fmt
-  PRIVATE embree TBB::tbb pugixml::pugixml PkgConfig::OIIO ${CMAKE_DL_LIBS})
+  PRIVATE embree TBB::tbb pugixml::pugixml PkgConfig::OIIO PkgConfig::OCIO ${CMAKE_DL_LIBS})
 target_compile_options(radiant-core PRIVATE -Wall -Wextra -Wno-unused-parameter)
+
+# The OpenColorIO config sits in share/ beside the program, where image_io.cpp looks for it.
+configure_file(ocio/config.ocio ${CMAKE_BINARY_DIR}/share/radiant/ocio/config.ocio COPYONLY)
+configure_file(ocio/luts/filmic.spi1d ${CMAKE_BINARY_DIR}/share/radiant/ocio/luts/filmic.spi1d
+               COPYONLY)
 
 add_subdirectory(cli)

@@ -5,6 +5,9 @@
 #include "radiant/mesh.h"
 #include "radiant/plugin.h"
 
+#include <fmt/ranges.h>
+
+#include <algorithm>
 #include <atomic>
 #include <csignal>
 #include <cstdio>
@@ -23,10 +26,19 @@ int render(const RenderArgs &args) {
     Scene scene(load_scene_file(args.scene, args.parser));
     std::vector<fs::path> outputs = args.outputs;
     if (outputs.empty()) outputs.push_back(args.scene.stem().string() + ".exr");
-    for (const fs::path &out : outputs)
-        if (out.extension() != ".exr")
-            throw Error(fmt::format("cannot write '{}': only .exr output is supported yet",
+    // Check outputs and view before spending time on the render.
+    bool display = false;
+    for (const fs::path &out : outputs) {
+        std::string ext = out.extension().string();
+        if (ext != ".exr" && ext != ".png" && ext != ".jpg" && ext != ".jpeg")
+            throw Error(fmt::format("cannot write '{}': the format must be .exr, .png or .jpg",
                                     out.string()));
+        display |= ext != ".exr";
+    }
+    auto views = display ? display_views() : std::vector<std::string>{args.view};
+    if (std::find(views.begin(), views.end(), args.view) == views.end())
+        throw Error(fmt::format("unknown --view '{}'; choose one of: {}", args.view,
+                                fmt::join(views, ", ")));
 
     Film &film = scene.sensor().film();
     uint64_t total = uint64_t(film.width()) * film.height() * scene.sensor().sampler().sample_count();
@@ -51,7 +63,7 @@ int render(const RenderArgs &args) {
     img.metadata["radiant:seconds"] = fmt::format("{:.3f}", stats.seconds);
     img.metadata["radiant:invalid_samples"] = std::to_string(stats.invalid_samples);
     img.metadata["radiant:interrupted"] = stats.cancelled ? "true" : "false";
-    for (const fs::path &out : outputs) write_image(img, out);
+    for (const fs::path &out : outputs) write_image(img, out, args.view);
 
     if (stats.invalid_samples > 0)
         warn("{} sample(s) were NaN or infinite and were left out", stats.invalid_samples);

@@ -14,6 +14,8 @@ struct RenderArgs {
     std::vector<std::filesystem::path> outputs;
     ParserOptions parser;
     int threads = 0;
+    /// OpenColorIO view for .png/.jpg outputs.
+    std::string view = "sRGB";
     bool quiet = false;
 };
 

@@ -36,7 +36,8 @@ int main(int argc, char **argv) {
     std::vector<std::string> outputs;
     auto *render = app.add_subcommand("render", "Render a scene file");
     render->add_option("scene", ra.scene, "Mitsuba 3 XML scene")->required();
-    render->add_option("-o,--output", outputs, "Output image (.exr); may be repeated");
+    render->add_option("-o,--output", outputs, "Output image (.exr, .png, .jpg); may be repeated");
+    render->add_option("--view", ra.view, "Display view for .png/.jpg: sRGB (default) or filmic");
     render->add_option("--spp", ra.parser.spp, "Samples per pixel (overrides the scene)");
     render->add_option("--threads", ra.threads, "Worker threads (default: all cores)");
     render->add_option("--seed", ra.parser.seed, "Sampler seed (overrides the scene)");

@@ -1,7 +1,14 @@
 #include "radiant/image_io.h"
 #include "radiant/error.h"
 
+#include <fmt/ranges.h>
+
+#include <OpenColorIO/OpenColorIO.h>
 #include <OpenImageIO/imageio.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
 
 #include <cstring>
 #include <unistd.h>
@@ -10,22 +17,87 @@ namespace fs = std::filesystem;
 
 namespace radiant {
 
-void write_image(const Image &img, const fs::path &file) {
+namespace OCIO = OCIO_NAMESPACE;
+
+static OCIO::ConstConfigRcPtr ocio_config() {
+    static OCIO::ConstConfigRcPtr config = [] {
+        fs::path file;
+        if (const char *env = std::getenv("RADIANT_OCIO_CONFIG")) file = env;
+        else {
+            std::error_code ec;
+            fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+            file = exe.parent_path().parent_path() / "share/radiant/ocio/config.ocio";
+        }
+        try {
+            return OCIO::Config::CreateFromFile(file.c_str());
+        } catch (const OCIO::Exception &e) {
+            throw Error(fmt::format("cannot load the OpenColorIO config '{}': {}", file.string(),
+                                    e.what()));
+        }
+    }();
+    return config;
+}
+
+std::vector<std::string> display_views() {
+    auto config = ocio_config();
+    std::vector<std::string> views;
+    const char *display = config->getDefaultDisplay();
+    for (int i = 0; i < config->getNumViews(display); ++i)
+        views.emplace_back(config->getView(display, i));
+    return views;
+}
+
+/// RGB of `img` made display-referred by `view`, quantized to 8 bits.
+static std::vector<uint8_t> to_display(const Image &img, const std::string &view) {
+    auto config = ocio_config();
+    auto views = display_views();
+    if (std::find(views.begin(), views.end(), view) == views.end())
+        throw Error(fmt::format("unknown view '{}' (the config has: {})", view,
+                                fmt::join(views, ", ")));
+    size_t n = size_t(img.width) * img.height, c = img.channels.size();
+    std::vector<float> rgb(n * 3);
+    for (size_t i = 0; i < n; ++i)
+        for (size_t k = 0; k < 3; ++k) rgb[i * 3 + k] = img.data[i * c + std::min(k, c - 1)];
+    try {
+        auto proc = config->getProcessor(OCIO::ROLE_SCENE_LINEAR, config->getDefaultDisplay(),
+                                         view.c_str(), OCIO::TRANSFORM_DIR_FORWARD);
+        OCIO::PackedImageDesc desc(rgb.data(), img.width, img.height, 3);
+        proc->getDefaultCPUProcessor()->apply(desc);
+    } catch (const OCIO::Exception &e) {
+        throw Error(fmt::format("OpenColorIO: {}", e.what()));
+    }
+    std::vector<uint8_t> out(rgb.size());
+    for (size_t i = 0; i < rgb.size(); ++i) {
+        float v = std::isfinite(rgb[i]) ? std::clamp(rgb[i], 0.f, 1.f) : 0.f;
+        out[i] = uint8_t(std::lround(v * 255.f));
+    }
+    return out;
+}
+
+void write_image(const Image &img, const fs::path &file, const std::string &view) {
     std::string ext = file.extension().string();
-    if (ext != ".exr")
-        throw Error(fmt::format("cannot write '{}': only .exr output is supported yet",
+    bool display = ext == ".png" || ext == ".jpg" || ext == ".jpeg";
+    if (ext != ".exr" && !display)
+        throw Error(fmt::format("cannot write '{}': the format must be .exr, .png or .jpg",
                                 file.string()));
+    std::vector<uint8_t> ldr;
+    if (display) ldr = to_display(img, view);
     // Same folder and extension, so the rename is atomic and OIIO picks the right format.
     fs::path tmp = file.parent_path() /
                    fmt::format(".{}.{}.tmp{}", file.stem().string(), getpid(), ext);
     auto out = OIIO::ImageOutput::create(tmp.string());
     if (!out) throw Error(fmt::format("cannot write '{}': {}", file.string(), OIIO::geterror()));
-    OIIO::ImageSpec spec(img.width, img.height, int(img.channels.size()), OIIO::TypeDesc::FLOAT);
-    spec.channelnames = img.channels;
-    spec.attribute("compression", "zip");
+    OIIO::ImageSpec spec = display
+                               ? OIIO::ImageSpec(img.width, img.height, 3, OIIO::TypeDesc::UINT8)
+                               : OIIO::ImageSpec(img.width, img.height, int(img.channels.size()),
+                                                 OIIO::TypeDesc::FLOAT);
+    if (!display) spec.channelnames = img.channels, spec.attribute("compression", "zip");
     for (auto &[k, v] : img.metadata) spec.attribute(k, v);
-    if (!out->open(tmp.string(), spec) || !out->write_image(OIIO::TypeDesc::FLOAT, img.data.data()) ||
-        !out->close()) {
+    bool ok = out->open(tmp.string(), spec) &&
+              (display ? out->write_image(OIIO::TypeDesc::UINT8, ldr.data())
+                       : out->write_image(OIIO::TypeDesc::FLOAT, img.data.data())) &&
+              out->close();
+    if (!ok) {
         std::string err = out->geterror();
         std::error_code ec;
         fs::remove(tmp, ec);

@@ -3,12 +3,20 @@
 #include "radiant/interaction.h"
 #include "radiant/shape.h"
 
+#include <atomic>
 #include <cmath>
 
 namespace radiant {
 
+static std::atomic<float> g_fixed_epsilon{0.f};
+
+void set_ray_offset(RayOffset mode, float epsilon) {
+    g_fixed_epsilon = mode == RayOffset::FixedEpsilon ? epsilon : 0.f;
+}
+
 Point3f offset_ray_origin(Point3f p, Vector3f p_error, Normal3f n, Vector3f w) {
-    float d = dot(abs(n), p_error);
+    float fixed = g_fixed_epsilon.load(std::memory_order_relaxed);
+    float d = fixed > 0 ? fixed : dot(abs(n), p_error);
     Vector3f offset = n * d;
     if (dot(w, n) < 0) offset = -offset;
     Point3f po = p + offset;

@@ -1,3 +1,6 @@
 radiant_add_plugin(area SOURCES area.cpp)
 radiant_add_plugin(point SOURCES point.cpp)
 radiant_add_plugin(constant SOURCES constant.cpp)
+radiant_add_plugin(spot SOURCES spot.cpp)
+radiant_add_plugin(directional SOURCES directional.cpp)
+radiant_add_plugin(envmap SOURCES envmap.cpp LIBS PkgConfig::OIIO)

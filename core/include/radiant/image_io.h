@@ -4,12 +4,20 @@
 #include "radiant/film.h"
 
 #include <filesystem>
+#include <string>
+#include <vector>
 
 namespace radiant {
 
+/// Views of the shipped OpenColorIO config for display-referred output.
+std::vector<std::string> display_views();
+
 /// Writes `img` atomically (a temporary file in the same folder, then a rename). `.exr` is
-/// written as linear float with the image's metadata.
-void write_image(const Image &img, const std::filesystem::path &file);
+/// written as linear float with the image's metadata; `.png` and `.jpg` are written 8-bit,
+/// display-referred through OpenColorIO with `view` ("sRGB" or "filmic") of radiant's config
+/// (share/radiant/ocio/config.ocio beside the program, or $RADIANT_OCIO_CONFIG).
+void write_image(const Image &img, const std::filesystem::path &file,
+                 const std::string &view = "sRGB");
 /// Reads any format OpenImageIO knows into float channels.
 Image read_image(const std::filesystem::path &file);
 

@@ -1,0 +1,1 @@
+radiant_add_plugin(moment SOURCES moment.cpp)

@@ -1,0 +1,85 @@
+// Spot light (Mitsuba 3 `spot`): a point light shining along +Z of to_world, full intensity
+// inside beam_width and a linear falloff in angle out to cutoff_angle.
+#include "radiant/emitter.h"
+#include "radiant/plugin.h"
+#include "radiant/transform.h"
+#include "radiant/warp.h"
+
+namespace radiant {
+
+class SpotLight final : public Emitter {
+public:
+    explicit SpotLight(const Properties &props) {
+        m_intensity = props.get_color("intensity", Color(1.f));
+        m_cutoff = radians(props.get_float("cutoff_angle", 20.f));
+        m_beam = radians(props.get_float("beam_width", degrees(m_cutoff) * 0.75f));
+        if (!(m_cutoff > 0 && m_cutoff <= Pi / 2))
+            throw props.error("cutoff_angle", "cutoff_angle must be in (0, 90] degrees");
+        if (!(m_beam > 0 && m_beam <= m_cutoff))
+            throw props.error("beam_width", "beam_width must be in (0, cutoff_angle]");
+        props.unsupported({"texture"});
+        m_to_world = props.get_transform("to_world", Transform());
+        m_local = m_to_world.inverse();
+        m_position = m_to_world.apply_point({0, 0, 0});
+        m_cos_cutoff = std::cos(m_cutoff), m_cos_beam = std::cos(m_beam);
+        m_flags = EmitterDeltaPosition;
+    }
+
+    std::pair<DirectionSample, Color> sample_direction(const SurfaceInteraction &ref,
+                                                       Point2f) const override {
+        DirectionSample ds;
+        ds.p = m_position;
+        Vector3f d = m_position - ref.p;
+        float dist2 = squared_norm(d);
+        if (!(dist2 > 0)) return {ds, {}};
+        ds.dist = std::sqrt(dist2);
+        ds.d = d / ds.dist;
+        ds.n = -ds.d;
+        ds.pdf = 1, ds.delta = true;
+        return {ds, m_intensity * (falloff(-ds.d) / dist2)};
+    }
+
+    float pdf_direction(const SurfaceInteraction &, const DirectionSample &) const override {
+        return 0;
+    }
+
+    std::pair<Ray, Color> sample_ray(Point2f, Point2f u2) const override {
+        Vector3f local = warp::square_to_uniform_cone(u2, m_cos_cutoff);
+        float pdf = warp::square_to_uniform_cone_pdf(local, m_cos_cutoff);
+        Vector3f d = normalize(m_to_world.apply_vector(local));
+        return {Ray(m_position, d), m_intensity * (falloff(d) / pdf)};
+    }
+
+    float power() const override {
+        // Integral of the falloff over the sphere, numerically: it has no simple closed form.
+        double sum = 0;
+        constexpr int n = 256;
+        for (int i = 0; i < n; ++i) {
+            double theta = (i + 0.5) * m_cutoff / n;
+            sum += falloff_theta(float(theta)) * std::sin(theta) * (m_cutoff / n);
+        }
+        return float(2 * Pi * sum) * m_intensity.mean();
+    }
+
+private:
+    float falloff_theta(float theta) const {
+        if (theta <= m_beam) return 1;
+        if (theta >= m_cutoff) return 0;
+        return (m_cutoff - theta) / (m_cutoff - m_beam);
+    }
+    /// Falloff for a world direction leaving the light.
+    float falloff(Vector3f d_world) const {
+        Vector3f d = normalize(m_local.apply_vector(d_world));
+        if (d.z <= m_cos_cutoff) return 0;
+        return d.z >= m_cos_beam ? 1.f : falloff_theta(std::acos(d.z));
+    }
+
+    Color m_intensity;
+    Transform m_to_world, m_local;
+    Point3f m_position;
+    float m_cutoff, m_beam, m_cos_cutoff, m_cos_beam;
+};
+
+} // namespace radiant
+
+RADIANT_EXPORT_PLUGIN(radiant::SpotLight, "Spot light with a linear angular falloff")

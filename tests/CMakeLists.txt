@@ -1,0 +1,40 @@
+include(GoogleTest)
+
+# Test-only plugins: one built for a wrong ABI, and one plugin name built into two folders
+# to check the search order.
+add_library(test_bad_abi MODULE plugins/bad_abi.cpp)
+target_link_libraries(test_bad_abi PRIVATE radiant::core)
+set_target_properties(test_bad_abi PROPERTIES OUTPUT_NAME badabi PREFIX "" SUFFIX ".so"
+  LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests/plugins/abi)
+foreach(variant first second)
+  add_library(test_probe_${variant} MODULE plugins/probe.cpp)
+  target_link_libraries(test_probe_${variant} PRIVATE radiant::core)
+  target_compile_definitions(test_probe_${variant} PRIVATE RADIANT_PLUGIN_NAME="probe"
+    PROBE_DESCRIPTION="probe from ${variant}")
+  set_target_properties(test_probe_${variant} PROPERTIES OUTPUT_NAME probe PREFIX "" SUFFIX ".so"
+    LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests/plugins/${variant})
+endforeach()
+
+add_library(radiant-testlib STATIC common.cpp stat/chi2.cpp)
+target_link_libraries(radiant-testlib PUBLIC radiant::core GTest::gtest Boost::headers)
+target_include_directories(radiant-testlib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(radiant-testlib PUBLIC
+  RADIANT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  RADIANT_TEST_PLUGINS="${CMAKE_BINARY_DIR}/tests/plugins"
+  RADIANT_BINARY="$<TARGET_FILE:radiant>")
+
+function(radiant_test name)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE radiant-testlib GTest::gtest_main)
+  # Every plugin and the program must be built before tests run.
+  get_property(plugins GLOBAL PROPERTY RADIANT_PLUGINS)
+  add_dependencies(${name} radiant test_bad_abi test_probe_first test_probe_second ${plugins})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+radiant_test(test_transform)
+radiant_test(test_warp)
+radiant_test(test_parser)
+radiant_test(test_plugins)
+radiant_test(test_render)
+radiant_test(test_cli)

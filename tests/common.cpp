@@ -1,0 +1,67 @@
+#include "common.h"
+#include "radiant/scene.h"
+
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sys/wait.h>
+#include <unistd.h>
+
+namespace fs = std::filesystem;
+
+namespace radiant::test {
+
+Image render_string(const std::string &xml, int threads, const ParserOptions &opts) {
+    Scene scene(load_scene_string(xml, opts));
+    RenderOptions ro;
+    ro.threads = threads;
+    scene.integrator().preprocess(scene);
+    scene.integrator().render(scene, ro);
+    return scene.sensor().film().develop();
+}
+
+std::string scene_xml(const std::string &body, int res, int spp, const std::string &integrator) {
+    return fmt::format(R"(<scene version="3.0.0">
+    {}
+    <sensor type="perspective">
+        <float name="fov" value="40"/>
+        <transform name="to_world"><lookat origin="0, 0, 4" target="0, 0, 0" up="0, 1, 0"/></transform>
+        <film type="hdrfilm">
+            <integer name="width" value="{}"/><integer name="height" value="{}"/>
+            <rfilter type="box"/>
+        </film>
+        <sampler type="independent"><integer name="sample_count" value="{}"/></sampler>
+    </sensor>
+    {}
+</scene>)",
+                       integrator, res, res, spp, body);
+}
+
+RunResult run_radiant(const std::string &args, const std::string &env) {
+    std::string cmd = env + std::string(RADIANT_BINARY) + " " + args + " 2>&1";
+    FILE *pipe = popen(cmd.c_str(), "r");
+    RunResult r{-1, {}};
+    if (!pipe) return r;
+    std::array<char, 4096> buf;
+    size_t n;
+    while ((n = fread(buf.data(), 1, buf.size(), pipe)) > 0) r.output.append(buf.data(), n);
+    int status = pclose(pipe);
+    r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    return r;
+}
+
+std::string write_temp(const std::string &name, const std::string &text) {
+    const auto *info = ::testing::UnitTest::GetInstance()->current_test_info();
+    fs::path dir = fs::temp_directory_path() /
+                   fmt::format("radiant-test-{}-{}-{}", getpid(), info->test_suite_name(),
+                               info->name());
+    fs::path file = dir / name;
+    fs::create_directories(file.parent_path());
+    std::ofstream(file) << text;
+    return file.string();
+}
+
+} // namespace radiant::test

@@ -1,0 +1,30 @@
+// Helpers shared by the tests: rendering scene strings and running the radiant program.
+#pragma once
+
+#include "radiant/film.h"
+#include "radiant/parser.h"
+
+#include <string>
+
+namespace radiant::test {
+
+/// Renders a scene given as XML with `threads` threads; returns the developed film.
+Image render_string(const std::string &xml, int threads = 0, const ParserOptions &opts = {});
+
+/// A minimal scene: the given body inside <scene version="3.0.0">, with a box-filtered
+/// `res`x`res` film, `spp` samples and a camera at (0, 0, 4) looking at the origin.
+std::string scene_xml(const std::string &body, int res = 16, int spp = 4,
+                      const std::string &integrator = "<integrator type=\"path\"/>");
+
+struct RunResult {
+    int exit_code;
+    std::string output;
+};
+/// Runs the radiant program with `args` (stdout and stderr together); `env` is prefixed to
+/// the command line ("NAME=value ").
+RunResult run_radiant(const std::string &args, const std::string &env = {});
+
+/// Writes `text` to a fresh file in the test's temporary folder; returns its path.
+std::string write_temp(const std::string &name, const std::string &text);
+
+} // namespace radiant::test

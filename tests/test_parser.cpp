@@ -1,0 +1,239 @@
+// Scene-file parsing: Mitsuba 3 XML features, and every error case with its file:line:col.
+#include "common.h"
+#include "radiant/bsdf.h"
+#include "radiant/emitter.h"
+#include "radiant/parser.h"
+#include "radiant/plugin.h"
+
+#include <gtest/gtest.h>
+
+using namespace radiant;
+
+namespace {
+
+/// Parses `xml` and returns the error message; fails the test when parsing succeeds.
+std::string parse_error(const std::string &xml, const ParserOptions &opts = {}) {
+    try {
+        load_scene_string(xml, opts, "test.xml");
+    } catch (const Error &e) {
+        return e.what();
+    }
+    ADD_FAILURE() << "expected an error";
+    return {};
+}
+
+std::string scene(const std::string &body) { return "<scene version=\"3.0.0\">\n" + body + "\n</scene>"; }
+
+} // namespace
+
+TEST(Parser, XmlSyntaxErrorHasLocation) {
+    std::string msg = parse_error(scene("<shape type=\"rectangle\">\n</shap>"));
+    EXPECT_NE(msg.find("test.xml:3:"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("XML syntax error"), std::string::npos) << msg;
+}
+
+TEST(Parser, UnknownParameterIsAnErrorWithLocation) {
+    std::string msg = parse_error(scene(R"(<sensor type="perspective">
+    <film type="hdrfilm"><integer name="widht" value="4"/></film>
+</sensor>)"));
+    EXPECT_NE(msg.find("test.xml:3:26: hdrfilm: unknown parameter 'widht'"), std::string::npos)
+        << msg;
+}
+
+TEST(Parser, WrongTypeIsAnError) {
+    std::string msg = parse_error(scene(R"(<sensor type="perspective">
+    <film type="hdrfilm"><float name="width" value="4"/></film>
+</sensor>)"));
+    EXPECT_NE(msg.find("test.xml:3:26: hdrfilm: parameter 'width' has type float, expected integer"),
+              std::string::npos)
+        << msg;
+}
+
+TEST(Parser, UnsupportedIsDistinctFromUnknown) {
+    std::string msg = parse_error(scene(R"(<sensor type="perspective">
+    <film type="hdrfilm"><integer name="crop_width" value="4"/></film>
+</sensor>)"));
+    EXPECT_NE(msg.find("test.xml:3:26: hdrfilm: parameter 'crop_width' is not supported yet"),
+              std::string::npos)
+        << msg;
+}
+
+TEST(Parser, HarmlessMitsubaParametersAreAccepted) {
+    auto objs = load_scene_string(scene(R"(<sensor type="perspective">
+    <film type="hdrfilm"><string name="pixel_format" value="rgba"/>
+        <string name="component_format" value="float16"/><string name="file_format" value="openexr"/>
+        <integer name="width" value="7"/></film>
+</sensor>)"));
+    EXPECT_EQ(objs.sensor->film().width(), 7);
+}
+
+TEST(Parser, LenientTurnsUnknownParametersIntoWarnings) {
+    PluginRegistry::instance().set_lenient(true);
+    auto objs = load_scene_string(scene(R"(<bsdf type="diffuse" id="a"><float name="reflectanse" value="0.3"/></bsdf>)"));
+    PluginRegistry::instance().set_lenient(false);
+    EXPECT_TRUE(objs.sensor);
+}
+
+TEST(Parser, NestedObjectOfWrongKindIsRejected) {
+    std::string msg = parse_error(scene(R"(<emitter type="point">
+    <bsdf type="diffuse"/>
+</emitter>)"));
+    EXPECT_NE(msg.find("test.xml:3:5: point: a nested <bsdf> is not accepted here"),
+              std::string::npos)
+        << msg;
+}
+
+TEST(Parser, PluginOfWrongKind) {
+    std::string msg = parse_error(scene(R"(<bsdf type="point" id="x"/>)"));
+    EXPECT_NE(msg.find("test.xml:2:1: plugin 'point' is a emitter plugin and cannot be used as a <bsdf>"),
+              std::string::npos)
+        << msg;
+}
+
+TEST(Parser, UnknownPluginSuggestsCloseNamesAndListsFolders) {
+    std::string msg = parse_error(scene(R"(<bsdf type="difuse" id="x"/>)"));
+    EXPECT_NE(msg.find("test.xml:2:1: unknown plugin 'difuse'; did you mean 'diffuse'"),
+              std::string::npos)
+        << msg;
+    EXPECT_NE(msg.find("searched"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("lib/radiant/plugins"), std::string::npos) << msg;
+}
+
+TEST(Parser, UnknownElementAndAttribute) {
+    EXPECT_NE(parse_error(scene("<bsdff type=\"diffuse\"/>")).find("test.xml:2:1: unknown element <bsdff>"),
+              std::string::npos);
+    EXPECT_NE(parse_error(scene("<bsdf type=\"diffuse\" idd=\"x\"/>")).find("test.xml:2:1: <bsdf> has no attribute 'idd'"),
+              std::string::npos);
+    EXPECT_NE(parse_error("<scene><bsdf type=\"diffuse\"/></scene>").find("version"),
+              std::string::npos);
+}
+
+TEST(Parser, BadValues) {
+    auto err = [&](const std::string &prop) {
+        return parse_error(scene("<emitter type=\"point\">" + prop + "</emitter>"));
+    };
+    EXPECT_NE(err(R"(<integer name="x" value="1.5"/>)").find("'1.5' is not an integer"), std::string::npos);
+    EXPECT_NE(err(R"(<float name="x" value="abc"/>)").find("not a list of numbers"), std::string::npos);
+    EXPECT_NE(err(R"(<boolean name="x" value="yes"/>)").find("not a boolean"), std::string::npos);
+    EXPECT_NE(err(R"(<rgb name="x" value="1 2"/>)").find("needs 1 or 3 values"), std::string::npos);
+    EXPECT_NE(err(R"(<spectrum name="x" value="500:1, 400:2"/>)").find("must increase"), std::string::npos);
+    EXPECT_NE(err(R"(<rgb name="intensity" value="1"/><rgb name="intensity" value="2"/>)").find("given twice"),
+              std::string::npos);
+    EXPECT_NE(err(R"(<transform name="to_world"><rotate x="1" angle="90"/><scale value="0"/></transform>)").find("singular"),
+              std::string::npos);
+    EXPECT_NE(err(R"(<transform name="to_world"><lookat origin="0,0,0" target="0,0,0"/></transform>)").find("test.xml:2:"),
+              std::string::npos);
+}
+
+TEST(Parser, DefaultsSubstitutionAndOverrides) {
+    std::string xml = R"(<scene version="3.0.0">
+    <default name="res" value="12"/>
+    <sensor type="perspective"><film type="hdrfilm"><integer name="width" value="$res"/></film></sensor>
+</scene>)";
+    EXPECT_EQ(load_scene_string(xml).sensor->film().width(), 12);
+    ParserOptions opts;
+    opts.defines["res"] = "20";
+    EXPECT_EQ(load_scene_string(xml, opts).sensor->film().width(), 20);
+    std::string msg = parse_error(scene(R"(<emitter type="point"><rgb name="intensity" value="$missing"/></emitter>)"));
+    EXPECT_NE(msg.find("test.xml:2:23: undefined parameter '$missing'"), std::string::npos) << msg;
+}
+
+TEST(Parser, IdsAndRefs) {
+    auto objs = load_scene_string(scene(R"(<bsdf type="diffuse" id="white"/>
+<shape type="rectangle"><ref id="white"/></shape>
+<shape type="rectangle"><ref name="bsdf" id="white"/></shape>)"));
+    ASSERT_EQ(objs.shapes.size(), 2u);
+    EXPECT_EQ(objs.shapes[0]->bsdf(), objs.shapes[1]->bsdf());
+    EXPECT_EQ(objs.shapes[0]->bsdf()->id(), "white");
+    EXPECT_NE(parse_error(scene(R"(<shape type="rectangle"><ref id="nope"/></shape>)")).find("unknown id 'nope'"),
+              std::string::npos);
+    EXPECT_NE(parse_error(scene(R"(<bsdf type="diffuse" id="a"/><bsdf type="diffuse" id="a"/>)")).find("used twice"),
+              std::string::npos);
+}
+
+TEST(Parser, IncludeAndPath) {
+    std::string inc = test::write_temp("sub/part.xml", R"(<scene version="3.0.0">
+    <emitter type="point"><point name="position" value="1, 2, 3"/></emitter>
+</scene>)");
+    std::string main = test::write_temp("main.xml", R"(<scene version="3.0.0">
+    <path value="sub"/>
+    <include filename="part.xml"/>
+</scene>)");
+    auto objs = load_scene_file(main);
+    ASSERT_EQ(objs.emitters.size(), 1u);
+    std::string bad = test::write_temp("bad.xml", R"(<scene version="3.0.0">
+    <include filename="sub/part.xml"/>
+    <include filename="nothere.xml"/>
+</scene>)");
+    try {
+        load_scene_file(bad);
+        FAIL();
+    } catch (const Error &e) {
+        EXPECT_NE(std::string(e.what()).find("bad.xml:3:5: cannot read included file"),
+                  std::string::npos)
+            << e.what();
+    }
+    std::string broken = test::write_temp("sub/broken.xml", "<scene version=\"3.0.0\">\n  <foo/>\n</scene>");
+    std::string outer = test::write_temp("outer.xml", "<scene version=\"3.0.0\"><include filename=\"sub/broken.xml\"/></scene>");
+    try {
+        load_scene_file(outer);
+        FAIL();
+    } catch (const Error &e) {
+        EXPECT_NE(std::string(e.what()).find("broken.xml:2:3: unknown element <foo>"),
+                  std::string::npos)
+            << e.what();
+    }
+}
+
+TEST(Parser, TransformsComposeInFileOrder) {
+    // translate then rotate: the rotation applies after the translation (T = R * T).
+    auto objs = load_scene_string(scene(R"(<shape type="rectangle">
+    <transform name="to_world">
+        <scale value="0.5"/>
+        <translate x="2"/>
+        <rotate z="1" angle="90"/>
+    </transform>
+</shape>)"));
+    BoundingBox b = objs.shapes[0]->bbox();
+    EXPECT_NEAR(b.center().x, 0, 1e-5);
+    EXPECT_NEAR(b.center().y, 2, 1e-5);
+    EXPECT_NEAR(b.hi.x - b.lo.x, 1, 1e-5);
+}
+
+TEST(Parser, SpectraBecomeRgb) {
+    auto objs = load_scene_string(scene(R"(<emitter type="point"><spectrum name="intensity" value="0.5"/></emitter>
+<emitter type="point"><spectrum name="intensity" value="360:1, 830:1"/></emitter>
+<emitter type="point"><spectrum name="intensity" value="400:0, 550:0, 600:1, 700:1"/></emitter>)"));
+    SurfaceInteraction ref;
+    ref.p = {0, 0, 1};
+    auto grey = objs.emitters[0]->sample_direction(ref, {0.5f, 0.5f}).second;
+    EXPECT_FLOAT_EQ(grey.r, 0.5f);
+    EXPECT_FLOAT_EQ(grey.b, 0.5f);
+    // A flat spectrum is the equal-energy white E: luminance 1, and in sRGB (D65 white) about
+    // (1.20, 0.95, 0.91).
+    auto white = objs.emitters[1]->sample_direction(ref, {0.5f, 0.5f}).second;
+    EXPECT_NEAR(white.luminance(), 1.0, 0.02);
+    EXPECT_NEAR(white.r, 1.20, 0.03);
+    EXPECT_NEAR(white.g, 0.95, 0.03);
+    EXPECT_NEAR(white.b, 0.91, 0.03);
+    // Long wavelengths only: red dominates.
+    auto red = objs.emitters[2]->sample_direction(ref, {0.5f, 0.5f}).second;
+    EXPECT_GT(red.r, 3 * red.b);
+}
+
+TEST(Parser, CommandLineOverrides) {
+    ParserOptions opts;
+    opts.spp = 3, opts.seed = 9, opts.integrator = "path";
+    auto objs = load_scene_string(scene(R"(<integrator type="nonexistent"><integer name="x" value="1"/></integrator>)"), opts);
+    EXPECT_EQ(objs.sensor->sampler().sample_count(), 3u);
+    EXPECT_EQ(objs.sensor->sampler().seed(), 9u);
+    EXPECT_EQ(objs.integrator->plugin_name(), "path");
+}
+
+TEST(Parser, ZeroSamplesIsAnError) {
+    std::string msg = parse_error(scene(R"(<sensor type="perspective"><sampler type="independent"><integer name="sample_count" value="0"/></sampler></sensor>)"));
+    EXPECT_NE(msg.find("test.xml:2:56: independent: sample_count must be at least 1"), std::string::npos) << msg;
+    ParserOptions opts;
+    opts.spp = 0;
+    EXPECT_NE(parse_error(scene(""), opts).find("sample_count must be at least 1"), std::string::npos);
+}

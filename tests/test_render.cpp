@@ -1,0 +1,101 @@
+// Rendering: determinism across thread counts, and degenerate input that must neither crash
+// nor produce NaN.
+#include "common.h"
+#include "radiant/mesh.h"
+#include "radiant/scene.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+
+using namespace radiant;
+
+namespace {
+
+const char *Box = R"(
+<bsdf type="diffuse" id="grey"><rgb name="reflectance" value="0.6, 0.5, 0.4"/></bsdf>
+<shape type="rectangle"><transform name="to_world"><scale value="3"/><translate z="-1"/></transform><ref id="grey"/></shape>
+<shape type="sphere"><point name="center" value="0.3, 0, 0"/><float name="radius" value="0.6"/><ref id="grey"/></shape>
+<shape type="rectangle">
+    <transform name="to_world"><rotate x="1" angle="90"/><scale value="0.5"/><translate y="1.5" z="0.5"/></transform>
+    <emitter type="area"><rgb name="radiance" value="8"/></emitter>
+</shape>
+<emitter type="point"><point name="position" value="-1, 1, 2"/><rgb name="intensity" value="2"/></emitter>
+)";
+
+bool all_finite(const Image &img) {
+    for (float v : img.data)
+        if (!std::isfinite(v)) return false;
+    return true;
+}
+
+} // namespace
+
+TEST(Render, BitIdenticalAcrossThreadCountsWithGaussianFilter) {
+    // 96x96 pixels are nine 32x32 tiles; the gaussian filter makes tiles overlap.
+    std::string xml = test::scene_xml(Box, 96, 4);
+    size_t pos = xml.find("<rfilter type=\"box\"/>");
+    xml.replace(pos, 21, "<rfilter type=\"gaussian\"/>");
+    Image one = test::render_string(xml, 1), two = test::render_string(xml, 2);
+    ASSERT_EQ(one.data.size(), two.data.size());
+    EXPECT_EQ(0, std::memcmp(one.data.data(), two.data.data(), one.data.size() * sizeof(float)));
+    double sum = 0;
+    for (float v : one.data) sum += v;
+    EXPECT_GT(sum, 0);
+    ParserOptions other_seed;
+    other_seed.seed = 7;
+    Image three = test::render_string(xml, 2, other_seed);
+    EXPECT_NE(0, std::memcmp(one.data.data(), three.data.data(), one.data.size() * sizeof(float)));
+}
+
+TEST(Render, EmptySceneIsBlack) {
+    Image img = test::render_string(test::scene_xml(""));
+    for (float v : img.data) EXPECT_EQ(v, 0.f);
+}
+
+TEST(Render, DegenerateTrianglesAreDroppedNotRendered) {
+    // Face 2 has zero area, face 3 a NaN vertex; only face 1 survives.
+    std::string obj = test::write_temp("degenerate.obj", R"(v -1 -1 0
+v 1 -1 0
+v 1 1 0
+v 2 2 0
+v nan 0 0
+f 1 2 3
+f 1 1 2
+f 1 2 5
+)");
+    auto objs = load_scene_string(test::scene_xml(
+        R"(<shape type="obj"><string name="filename" value=")" + obj +
+        R"("/><emitter type="area"/></shape>)"));
+    const Mesh *mesh = objs.shapes.at(0)->as_mesh();
+    ASSERT_TRUE(mesh);
+    EXPECT_EQ(mesh->triangle_count(), 1u);
+    EXPECT_NEAR(mesh->surface_area(), 2.f, 1e-5);
+    Scene scene(std::move(objs));
+    RenderOptions ro;
+    scene.integrator().render(scene, ro);
+    Image img = scene.sensor().film().develop();
+    EXPECT_TRUE(all_finite(img));
+}
+
+TEST(Render, ZeroAreaLightIsAnError) {
+    std::string obj = test::write_temp("flat.obj", "v 0 0 0\nv 1 0 0\nv 2 0 0\nf 1 2 3\n");
+    std::string xml = test::scene_xml(R"(<shape type="obj"><string name="filename" value=")" +
+                                      obj + R"("/><emitter type="area"/></shape>)");
+    try {
+        Scene scene(load_scene_string(xml, {}, "zero.xml"));
+        FAIL() << "expected an error";
+    } catch (const Error &e) {
+        EXPECT_NE(std::string(e.what()).find("zero surface area"), std::string::npos) << e.what();
+    }
+}
+
+TEST(Render, GrazingAndTinyScenesStayFinite) {
+    std::string xml = test::scene_xml(R"(
+<shape type="rectangle"><transform name="to_world"><rotate y="1" angle="89.99"/></transform></shape>
+<shape type="sphere"><float name="radius" value="1e-6"/><emitter type="area"/></shape>
+<emitter type="constant"/>)",
+                                      16, 4);
+    EXPECT_TRUE(all_finite(test::render_string(xml)));
+}
