@@ -52,7 +52,9 @@ public:
     std::pair<Ray, Color> sample_ray(Point2f pos, Point2f) const override {
         Point3f near_cam((1 - 2 * pos.x) * m_tan_x * m_near, (1 - 2 * pos.y) * m_tan_y * m_near,
                          m_near);
-        Vector3f d = m_to_world.apply_point(near_cam) - m_origin;
+        // Transform the offset from the origin, not the near point: subtracting the origin
+        // from a transformed point would cancel most of the direction's precision.
+        Vector3f d = m_to_world.apply_vector(near_cam);
         float dist = norm(d);
         return {Ray(m_origin, d / dist, dist, dist * (m_far / m_near)), Color(1.f)};
     }

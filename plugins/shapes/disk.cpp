@@ -55,10 +55,12 @@ public:
         // Embree reported a hit, so this succeeds; it recovers the object-space point.
         local_hit(ray, t_exact, local);
         SurfaceInteraction si;
-        // Mapping the object-space point lies on the plane up to the final rounding, which
-        // pbrt's bound for its analytic shapes covers.
+        // The mapped object-space point lies on the plane up to its rounding to float. The
+        // bound is the same on every axis so that it also covers the double-precision error
+        // of moving spawned rays back into object space, where the normal is along an axis
+        // on which the point's coordinate is near zero.
         si.p = world_point(local);
-        si.p_error = gamma_bound(5) * abs(si.p);
+        si.p_error = Vector3f(gamma_bound(5) * max_component(abs(si.p)));
         si.n = m_n;
         si.sh_frame = Frame(m_n);
         si.uv = uv_of(local);

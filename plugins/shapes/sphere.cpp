@@ -62,9 +62,12 @@ public:
         Vector3d dir = len > 0 ? local * (1 / len) : Vector3d(0, 0, 1);
         SurfaceInteraction si;
         // Projecting onto the sphere removes the error along the ray; what remains is the
-        // rounding of the double result, well within pbrt's bound for its sphere.
+        // rounding of the double result to float, at most half an ulp of the largest
+        // coordinate in any direction. The bound is the same on every axis because that
+        // rounding also moves the point off the curved surface along axes where the point's
+        // own coordinate is small (a small sphere far out on the x axis).
         si.p = Point3f(m_center + dir * m_radius);
-        si.p_error = gamma_bound(5) * abs(si.p);
+        si.p_error = Vector3f(gamma_bound(5) * max_component(abs(si.p)));
         Normal3f n = normalize(Normal3f(dir));
         si.uv = uv_of(n);
         si.n = m_flip ? -n : n;

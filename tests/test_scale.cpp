@@ -1,0 +1,78 @@
+// Scale invariance: a Cornell-style box scaled by 1e-3 and 1e4 renders the same image, thanks
+// to ray offsets from floating-point error bounds; a fixed epsilon offset breaks it.
+#include "common.h"
+#include "radiant/ray.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+using namespace radiant;
+
+namespace {
+
+/// A closed Cornell-like box (walls, two blocks, a ceiling light) with everything, the camera
+/// and its clip planes included, scaled by `s`.
+std::string box() {
+    std::string body = R"(
+<bsdf type="diffuse" id="white"><rgb name="reflectance" value="0.73, 0.71, 0.68"/></bsdf>
+<bsdf type="diffuse" id="red"><rgb name="reflectance" value="0.63, 0.07, 0.05"/></bsdf>
+<bsdf type="diffuse" id="green"><rgb name="reflectance" value="0.14, 0.45, 0.09"/></bsdf>
+<shape type="rectangle"><transform name="to_world"><rotate x="1" angle="-90"/><scale value="$s"/></transform><ref id="white"/></shape>
+<shape type="rectangle"><transform name="to_world"><rotate x="1" angle="90"/><translate y="2"/><scale value="$s"/></transform><ref id="white"/></shape>
+<shape type="rectangle"><transform name="to_world"><translate y="1" z="-1"/><scale value="$s"/></transform><ref id="white"/></shape>
+<shape type="rectangle"><transform name="to_world"><rotate y="1" angle="90"/><translate x="-1" y="1"/><scale value="$s"/></transform><ref id="red"/></shape>
+<shape type="rectangle"><transform name="to_world"><rotate y="1" angle="-90"/><translate x="1" y="1"/><scale value="$s"/></transform><ref id="green"/></shape>
+<shape type="cube"><transform name="to_world"><scale value="0.3"/><rotate y="1" angle="-17"/><translate x="0.33" y="0.3" z="0.37"/><scale value="$s"/></transform><ref id="white"/></shape>
+<shape type="cube"><transform name="to_world"><scale x="0.3" y="0.6" z="0.3"/><rotate y="1" angle="18"/><translate x="-0.34" y="0.6" z="-0.29"/><scale value="$s"/></transform><ref id="white"/></shape>
+<shape type="rectangle"><transform name="to_world"><scale value="0.23"/><rotate x="1" angle="90"/><translate y="1.99"/><scale value="$s"/></transform>
+    <emitter type="area"><rgb name="radiance" value="17, 12, 4"/></emitter></shape>
+<sensor type="perspective">
+    <float name="fov" value="39.3"/>
+    <float name="near_clip" value="0.01"/><float name="far_clip" value="100"/>
+    <transform name="to_world"><lookat origin="0, 1, 3.9" target="0, 1, 0" up="0, 1, 0"/><scale value="$s"/></transform>
+    <film type="hdrfilm"><integer name="width" value="64"/><integer name="height" value="64"/><rfilter type="box"/></film>
+    <sampler type="independent"><integer name="sample_count" value="8"/></sampler>
+</sensor>)";
+    std::string xml = "<scene version=\"3.0.0\">\n<default name=\"s\" value=\"1\"/>\n"
+                      "<integrator type=\"path\"><integer name=\"max_depth\" value=\"5\"/></integrator>" +
+                      body + "\n</scene>";
+    return xml;
+}
+
+Image render_scaled(double s) {
+    ParserOptions opts;
+    opts.defines["s"] = fmt::format("{:.9g}", s);
+    return test::render_string(box(), 0, opts);
+}
+
+/// Fraction of pixels whose every channel is within `rel` relative difference of `ref`.
+double fraction_close(const Image &a, const Image &ref, double rel) {
+    size_t close = 0, n = size_t(ref.width) * ref.height;
+    for (size_t i = 0; i < n; ++i) {
+        bool ok = true;
+        for (size_t c = 0; c < 3; ++c) {
+            double r = ref.data[3 * i + c], d = std::abs(double(a.data[3 * i + c]) - r);
+            ok &= d <= rel * std::max(std::abs(r), 1e-6);
+        }
+        close += ok;
+    }
+    return double(close) / double(n);
+}
+
+} // namespace
+
+TEST(Scale, ErrorBoundOffsetsAreScaleInvariantAndFixedEpsilonIsNot) {
+    Image ref = render_scaled(1);
+    for (double s : {1e-3, 1e4}) {
+        double f = fraction_close(render_scaled(s), ref, 1e-3);
+        EXPECT_GE(f, 0.999) << "scale " << s;
+    }
+    set_ray_offset(RayOffset::FixedEpsilon, 1e-4f);
+    Image fixed_ref = render_scaled(1);
+    double worst = 1;
+    for (double s : {1e-3, 1e4}) worst = std::min(worst, fraction_close(render_scaled(s), fixed_ref, 1e-3));
+    set_ray_offset(RayOffset::ErrorBound);
+    EXPECT_LT(worst, 0.999) << "a fixed epsilon should break scale invariance";
+}
