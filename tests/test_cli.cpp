@@ -4,7 +4,13 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
+#include <cmath>
+#include <csignal>
 #include <filesystem>
+#include <thread>
+#include <sys/wait.h>
+#include <unistd.h>
 
 using namespace radiant;
 
@@ -72,4 +78,36 @@ TEST(Cli, InfoListsLoadedPlugins) {
     EXPECT_NE(r.output.find("plugins     path box hdrfilm independent perspective rectangle diffuse"),
               std::string::npos)
         << r.output;
+}
+
+TEST(Cli, InterruptStopsQuicklyAndWritesWhatWasRendered) {
+    std::string file = test::write_temp("slow.xml", test::scene_xml(R"(<shape type="sphere"/><emitter type="constant"/>)", 128, 1000000));
+    std::string out = std::filesystem::path(file).parent_path() / "slow.exr";
+    pid_t pid = fork();
+    ASSERT_GE(pid, 0);
+    if (pid == 0) {
+        execl(RADIANT_BINARY, RADIANT_BINARY, "render", file.c_str(), "-o", out.c_str(), "-q",
+              nullptr);
+        _exit(127);
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+    auto sent = std::chrono::steady_clock::now();
+    kill(pid, SIGINT);
+    int status = 0;
+    waitpid(pid, &status, 0);
+    double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - sent).count();
+    EXPECT_LT(seconds, 1.0);
+    ASSERT_TRUE(WIFEXITED(status));
+    EXPECT_EQ(WEXITSTATUS(status), 130);
+    Image img = read_image(out);
+    EXPECT_EQ(img.metadata["radiant:interrupted"], "true");
+    // Pixels reached before the interrupt hold their own mean; the rest are 0.
+    size_t rendered = 0;
+    for (int y = 0; y < img.height; ++y)
+        for (int x = 0; x < img.width; ++x) {
+            float v = img.pixel(x, y)[0];
+            EXPECT_TRUE(std::isfinite(v));
+            rendered += v > 0;
+        }
+    EXPECT_GT(rendered, 0u);
 }

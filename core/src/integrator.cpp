@@ -36,13 +36,12 @@ RenderStats SamplingIntegrator::render(const Scene &scene, const RenderOptions &
         auto block = film.create_block(ox, oy, bw, bh);
         auto sampler = proto.clone();
         uint64_t bad = 0, taken = 0;
-        for (int y = oy; y < oy + bh; ++y) {
-            if (opts.cancel && opts.cancel->load(std::memory_order_relaxed)) {
-                cancelled = true;
-                break;
-            }
-            for (int x = ox; x < ox + bw; ++x) {
-                for (uint32_t s = 0; s < spp; ++s) {
+        // Checked every sample so that an interrupt stops within a fraction of a second; a
+        // pixel cut short is normalized by the samples it has.
+        auto stop = [&] { return opts.cancel && opts.cancel->load(std::memory_order_relaxed); };
+        for (int y = oy; y < oy + bh && !stop(); ++y) {
+            for (int x = ox; x < ox + bw && !stop(); ++x) {
+                for (uint32_t s = 0; s < spp && !stop(); ++s) {
                     sampler->start(uint32_t(x), uint32_t(y), s);
                     Point2f pos = Point2f(float(x), float(y)) + sampler->next_2d();
                     Point2f aperture = sampler->next_2d();
@@ -59,6 +58,7 @@ RenderStats SamplingIntegrator::render(const Scene &scene, const RenderOptions &
             }
         }
         invalid += bad, samples += taken;
+        if (stop()) cancelled = true;
         // Merge in tile order, whatever order the tiles finish in: the sums are then the same
         // at every thread count.
         std::lock_guard lock(merge_mutex);
