@@ -1,4 +1,5 @@
 add_library(radiant-core SHARED
+  src/compare.cpp
   src/discrete.cpp
   src/error.cpp
   src/film.cpp
@@ -21,7 +22,7 @@ target_include_directories(radiant-core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/inclu
 target_compile_definitions(radiant-core PUBLIC RADIANT_VERSION="${PROJECT_VERSION}")
 target_link_libraries(radiant-core
   PUBLIC fmt::fmt
-  PRIVATE embree TBB::tbb pugixml::pugixml PkgConfig::OIIO PkgConfig::OCIO ${CMAKE_DL_LIBS})
+  PRIVATE Boost::headers embree TBB::tbb pugixml::pugixml PkgConfig::OIIO PkgConfig::OCIO ${CMAKE_DL_LIBS})
 target_compile_options(radiant-core PRIVATE -Wall -Wextra -Wno-unused-parameter)
 
 # The OpenColorIO config sits in share/ beside the program, where image_io.cpp looks for it.

@@ -6,6 +6,7 @@
 #include "radiant/image_io.h"
 #include "radiant/parser.h"
 #include "radiant/scene.h"
+#include "radiant/transform.h"
 #include "stat/chi2.h"
 
 #include <fmt/format.h>
@@ -13,6 +14,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <random>
@@ -93,6 +95,64 @@ DirectionPdf normalized(DirectionPdf pdf, SphereChi2Config c) {
     return [pdf, integral](Vector3f d) { return float(pdf(d) / integral); };
 }
 
+// Directions in `frame`'s local coordinates, for the sampler and the pdf alike.
+test::DirectionSampler rotated(test::DirectionSampler s, Frame frame) {
+    return [s, frame](Point2f u) -> std::optional<Vector3f> {
+        std::optional<Vector3f> d = s(u);
+        if (d) return frame.to_local(*d);
+        return d;
+    };
+}
+DirectionPdf rotated(DirectionPdf pdf, Frame frame) {
+    return [pdf, frame](Vector3f v) { return pdf(frame.to_world(v)); };
+}
+
+Vector3f from_z_phi(float z, float phi) {
+    float s = std::sqrt(std::max(0.f, 1 - z * z));
+    return {s * std::cos(phi), s * std::sin(phi), z};
+}
+std::pair<float, float> to_z_phi(Vector3f v) {
+    float phi = std::atan2(v.y, v.x);
+    return {v.z, phi < 0 ? phi + 2 * Pi : phi};
+}
+
+// Chi-square cells laid out on an emitter's surface rather than on the sphere of directions:
+// an equal-area map takes the shape's uv square to the sphere, so the support is the whole
+// sphere and has no boundary for the harness's midpoints to miss. The density there is the
+// solid-angle pdf times d(omega)/dA = cos / dist^2 times dA/d(sphere) = area / 4 pi, with the
+// area taken from the scene file rather than from the shape, so that a wrong surface_area()
+// cannot cancel out.
+struct SurfaceMap {
+    std::function<Vector3f(Point2f)> to_sphere;  // uv of a hit -> unit vector
+    std::function<Point3f(Vector3f)> to_surface; // unit vector -> world point on the shape
+    double area;
+};
+
+test::DirectionSampler surface_sampler(const Loaded &l, const SurfaceInteraction &ref,
+                                       const SurfaceMap &map) {
+    return [&l, ref, &map](Point2f u) -> std::optional<Vector3f> {
+        auto [ds, w] = l.emitter->sample_direction(ref, u);
+        if (w.is_black() || !(ds.pdf > 0)) return std::nullopt;
+        // Where a ray along the sampled direction lands, as the pdf side finds it; a miss is a
+        // failed sample, which the pdf integrating to 1 says never happens.
+        std::optional<DirectionSample> hit = ds_for(l, ref, ds.d);
+        if (!hit) return std::nullopt;
+        return map.to_sphere(hit->uv);
+    };
+}
+
+template <class F>
+DirectionPdf surface_density(const Loaded &l, const SurfaceInteraction &ref, const SurfaceMap &map,
+                             F pdf) {
+    return [&l, ref, &map, pdf](Vector3f v) -> float {
+        std::optional<DirectionSample> ds = ds_for(l, ref, normalize(map.to_surface(v) - ref.p));
+        if (!ds) return 0;
+        double jacobian =
+            absdot(ds->d, ds->n) / (double(ds->dist) * ds->dist) * map.area / (4 * Pi);
+        return float(pdf(*ds) * jacobian);
+    };
+}
+
 Chi2Result chi2(const char *what, const test::DirectionSampler &s, const DirectionPdf &pdf,
                 const SphereChi2Config &c) {
     Chi2Result r = test::sphere_chi2_test(s, pdf, c);
@@ -142,17 +202,20 @@ std::string write_envmap() {
     return file.string();
 }
 
-// Mean of `f(u1, u2)` over independent uniform samples (reproducible, as in the harness).
+// Mean of `f(u1, u2)` over independent uniform samples (reproducible, as in the harness), with
+// its standard error.
 template <class F>
-double mc_mean(F f, int n) {
+std::pair<double, double> mc_mean(F f, int n) {
     std::mt19937_64 rng(3);
     auto u = [&] { return float(rng() >> 40) * 0x1p-24f; };
-    double sum = 0;
+    double sum = 0, sum2 = 0;
     for (int i = 0; i < n; ++i) {
         Point2f u1(u(), u()), u2(u(), u());
-        sum += f(u1, u2);
+        double v = f(u1, u2);
+        sum += v, sum2 += v * v;
     }
-    return sum / n;
+    double mean = sum / n;
+    return {mean, std::sqrt(std::max(0.0, sum2 / n - mean * mean) / n)};
 }
 
 constexpr const char *SphereLight = R"(
@@ -190,71 +253,114 @@ constexpr const char *EnvRotation = R"(<transform name="to_world">
 
 } // namespace
 
-// Cone sampling from outside: uniform over the cone in which the sphere is seen.
+// Cone sampling from outside: uniform over the cone in which the sphere is seen. The harness
+// integrates the pdf at midpoints of its cells, which cannot see a support boundary that cuts a
+// corner off a cell: samples there look like samples where the pdf is 0 and fail the test
+// outright. So directions are rotated to put the cone around +Z, and the distances are chosen so
+// that its edge, cos(theta) = cos_max, falls halfway through a cell, between two rows of
+// midpoints, where the midpoint rule is exact for the constant pdf.
 TEST(EmitterChi2, SphereAreaLight) {
     Loaded l = load(SphereLight);
     const Point3f c(0.2f, -0.1f, 0.3f);
-    const float r = 0.5f;
+    const double r = 0.5;
     const Vector3f axis = normalize(Vector3f(1, 0.3f, 0.2f));
+    const Frame frame(-axis);
     struct Case {
         const char *name;
-        float dist;
+        double cos_max;
         SphereChi2Config config;
     };
-    // Near, the sphere fills a cone of 56 degrees; far, one of 11.5 degrees, which needs finer
-    // cells to be resolved.
+    // Near, the sphere fills a cone of 58 degrees; far, one of 11 degrees. Both cones span 9.5
+    // bins in cos(theta): 0.525 = -1 + 30.5 * 2/40 and 0.981 = -1 + 990.5 * 2/1000.
     for (const Case &k :
-         {Case{"sphere near", 1.2f * r, grid(40, 80)}, Case{"sphere far", 5 * r, grid(70, 140)}}) {
+         {Case{"sphere near", 0.525, grid(40, 80)}, Case{"sphere far", 0.981, grid(1000, 40)}}) {
         SCOPED_TRACE(k.name);
-        SurfaceInteraction ref = at(c + axis * k.dist);
-        expect_pass(chi2(k.name, sampler(l, ref), emitter_pdf(l, ref), k.config));
+        double dist = r / std::sqrt(1 - k.cos_max * k.cos_max);
+        SurfaceInteraction ref = at(c + axis * float(dist));
+        expect_pass(chi2(k.name, rotated(sampler(l, ref), frame),
+                         rotated(emitter_pdf(l, ref), frame), k.config),
+                    1e-3);
 
-        // Uniform area sampling of the visible cap (normalized, so only its shape is wrong):
-        // it crowds directions towards the limb.
-        double cap = 2 * Pi * r * r * (1 - r / k.dist);
+        // Uniform area sampling of the visible cap: it crowds directions towards the limb.
+        // Normalized on the grid, since the midpoints underestimate its 1 / cos peak there.
+        double cap = 2 * Pi * r * r * (1 - r / dist);
         auto cap_pdf = surface_pdf(l, ref, [cap](const DirectionSample &ds) {
             return ds.dist * ds.dist / (absdot(ds.d, ds.n) * cap);
         });
-        expect_fail(
-            chi2("sphere, visible-cap area pdf (wrong)", sampler(l, ref), cap_pdf, k.config));
+        expect_fail(chi2("sphere, visible-cap area pdf (wrong)", rotated(sampler(l, ref), frame),
+                         normalized(rotated(cap_pdf, frame), k.config), k.config));
     }
 }
 
-// Area sampling converted to solid angle, seen from in front and at a grazing angle.
+// Area sampling converted to solid angle, seen from in front and at a grazing angle. The cells
+// lie on the rectangle (see SurfaceMap): its silhouette would cut the harness's cells anywhere.
 TEST(EmitterChi2, RectangleAreaLight) {
     Loaded l = load(RectangleLight);
+    // uv is linear over [-3,3]x[-1,1]; u <-> cos(theta) and v <-> phi preserve area up to a
+    // constant.
+    SurfaceMap map{[](Point2f uv) { return from_z_phi(2 * uv.x - 1, 2 * Pi * uv.y); },
+                   [](Vector3f v) {
+                       auto [z, phi] = to_z_phi(v);
+                       return Point3f(3 * z, phi * InvPi - 1, 0);
+                   },
+                   12};
+    SphereChi2Config c = grid(16, 32, 4);
+
     SurfaceInteraction front = at({0.4f, -0.3f, 1.2f});
-    SphereChi2Config c = grid(40, 80);
-    expect_pass(chi2("rectangle front", sampler(l, front), emitter_pdf(l, front), c));
-    DirectionPdf pdf = emitter_pdf(l, front);
+    auto pdf = [&](const DirectionSample &ds) { return l.emitter->pdf_direction(front, ds); };
+    expect_pass(chi2("rectangle front", surface_sampler(l, front, map),
+                     surface_density(l, front, map, pdf), c));
     expect_fail(chi2(
-        "rectangle front, pdf x 1.05 (wrong)", sampler(l, front),
-        [pdf](Vector3f d) { return 1.05f * pdf(d); }, c));
+        "rectangle front, pdf x 1.05 (wrong)", surface_sampler(l, front, map),
+        surface_density(l, front, map, [&](const DirectionSample &ds) { return 1.05 * pdf(ds); }),
+        c));
 
     // 0.05 above the plane and 0.3 in front of the near edge: directions from 9.5 down to 1.3
-    // degrees below the horizon, where dist^2 / cos is largest. Fine cos(theta) bins resolve the
-    // thin band.
+    // degrees below the horizon, where dist^2 / cos is largest.
     SurfaceInteraction graze = at({0.3f, -1.3f, 0.05f});
-    SphereChi2Config g = grid(120, 120);
-    expect_pass(chi2("rectangle grazing", sampler(l, graze), emitter_pdf(l, graze), g), 5e-3);
-    // Without the cosine the density is far too flat in elevation.
-    auto no_cos =
-        surface_pdf(l, graze, [](const DirectionSample &ds) { return ds.dist * ds.dist / 12.0; });
-    expect_fail(
-        chi2("rectangle grazing, no cosine (wrong)", sampler(l, graze), normalized(no_cos, g), g));
+    // Other samples: area sampling does not depend on the reference point.
+    c.seed = 2;
+    expect_pass(chi2("rectangle grazing", surface_sampler(l, graze, map),
+                     surface_density(l, graze, map,
+                                     [&](const DirectionSample &ds) {
+                                         return l.emitter->pdf_direction(graze, ds);
+                                     }),
+                     c));
+    // Without the cosine (normalized): at grazing angles the cosine varies most.
+    auto no_cos = surface_density(
+        l, graze, map, [](const DirectionSample &ds) { return ds.dist * ds.dist / 12.0; });
+    expect_fail(chi2("rectangle grazing, no cosine (wrong)", surface_sampler(l, graze, map),
+                     normalized(no_cos, c), c));
 }
 
 TEST(EmitterChi2, DiskAreaLight) {
     Loaded l = load(DiskLight);
+    // The disk's to_world as in DiskLight; its uv is (r, phi / 2pi), and r^2 <-> cos(theta)
+    // preserves area up to a constant.
+    const Transform to_world = Transform::translate({0, 0.2f, -0.3f}) *
+                               Transform::rotate({1, 0, 0}, -60) *
+                               Transform::scale({0.8f, 0.5f, 1});
+    SurfaceMap map{[](Point2f uv) { return from_z_phi(2 * uv.x * uv.x - 1, 2 * Pi * uv.y); },
+                   [&to_world](Vector3f v) {
+                       auto [z, phi] = to_z_phi(v);
+                       float r = std::sqrt(std::max(0.f, (z + 1) / 2));
+                       return to_world.apply_point({r * std::cos(phi), r * std::sin(phi), 0});
+                   },
+                   Pi * 0.8 * 0.5};
+    SphereChi2Config c = grid(16, 32, 4);
     SurfaceInteraction ref = at({0.5f, 1.0f, 0.4f});
-    SphereChi2Config c = grid(40, 80);
-    expect_pass(chi2("disk", sampler(l, ref), emitter_pdf(l, ref), c));
+    expect_pass(chi2("disk", surface_sampler(l, ref, map),
+                     surface_density(l, ref, map,
+                                     [&](const DirectionSample &ds) {
+                                         return l.emitter->pdf_direction(ref, ds);
+                                     }),
+                     c));
     // Distance instead of squared distance (normalized): a plausible slip.
-    float area = l.scene->shapes().front()->surface_area();
-    auto dist1 = surface_pdf(l, ref, [area](const DirectionSample &ds) {
-        return ds.dist / (absdot(ds.d, ds.n) * area);
+    auto dist1 = surface_density(l, ref, map, [&](const DirectionSample &ds) {
+        return ds.dist / (absdot(ds.d, ds.n) * map.area);
     });
-    expect_fail(chi2("disk, dist not squared (wrong)", sampler(l, ref), normalized(dist1, c), c));
+    expect_fail(chi2("disk, dist not squared (wrong)", surface_sampler(l, ref, map),
+                     normalized(dist1, c), c));
 }
 
 // Luminance times sin(theta) importance sampling, with and without a rotation.
@@ -408,48 +514,18 @@ TEST(EmitterPower, SampleRayMeanMatchesPower) {
          }) {
         SCOPED_TRACE(k.name);
         Loaded l = load(k.body);
-        double mean = mc_mean(
+        auto [mean, std_error] = mc_mean(
             [&](Point2f u1, Point2f u2) {
                 auto [ray, w] = l.emitter->sample_ray(u1, u2);
                 return double(w.mean());
             },
-            100000);
+            400000);
         float power = l.emitter->power();
-        fmt::print("  [power] {}: sample_ray mean {:.5g}, power() {:.5g}, ratio {:.4f}\n", k.name,
-                   mean, power, mean / power);
+        fmt::print("  [power] {}: sample_ray mean {:.5g} +- {:.2g}, power() {:.5g}, ratio {:.4f}\n",
+                   k.name, mean, std_error, power, mean / power);
         EXPECT_GT(power, 0);
-        EXPECT_NEAR(mean / power, 1, 0.02);
+        // 1% for discretization (the envmap's bilinear lookup against its per-pixel pdf) on top
+        // of the Monte Carlo error.
+        EXPECT_NEAR(mean, power, 4 * std_error + 0.01 * power);
     }
-}
-TEST(Debug, Stray) {
-    auto run = [](const char *name, const std::string &body, Point3f p) {
-        Loaded l = load(body);
-        SurfaceInteraction ref = at(p);
-        auto s = sampler(l, ref);
-        auto pdf = emitter_pdf(l, ref);
-        std::mt19937_64 rng(1);
-        auto u = [&] { return float(rng() >> 40) * 0x1p-24f; };
-        int zero = 0, n = 100000;
-        for (int i = 0; i < n; ++i) {
-            float a = u(), b = u();
-            auto d = s({a, b});
-            if (!d) continue;
-            if (pdf(*d) == 0) {
-                if (zero < 5) {
-                    auto [ds, w] = l.emitter->sample_direction(ref, {a, b});
-                    SurfaceInteraction si = l.scene->ray_intersect(Ray(ref.p, ds.d));
-                    fmt::print("   u=({}, {}) p=({},{},{}) n=({},{},{}) valid={} t={} dist={} cos={}\n", a, b, ds.p.x, ds.p.y, ds.p.z, ds.n.x, ds.n.y, ds.n.z, si.is_valid(), si.t, ds.dist, dot(ds.d, ds.n));
-                }
-                ++zero;
-            }
-        }
-        fmt::print("{}: {} samples with pdf 0\n", name, zero);
-    };
-    const Point3f c(0.2f, -0.1f, 0.3f);
-    const Vector3f axis = normalize(Vector3f(1, 0.3f, 0.2f));
-    run("sphere near", SphereLight, c + axis * 0.6f);
-    run("sphere far", SphereLight, c + axis * 2.5f);
-    run("rect front", RectangleLight, {0.4f, -0.3f, 1.2f});
-    run("rect graze", RectangleLight, {0.3f, -1.3f, 0.05f});
-    run("disk", DiskLight, {0.5f, 1.0f, 0.4f});
 }

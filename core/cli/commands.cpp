@@ -1,5 +1,6 @@
 #include "commands.h"
 #include "progress.h"
+#include "radiant/compare.h"
 #include "radiant/image_io.h"
 #include "radiant/logging.h"
 #include "radiant/mesh.h"
@@ -71,6 +72,19 @@ int render(const RenderArgs &args) {
          stats.spp, stats.seconds, double(stats.samples) / std::max(stats.seconds, 1e-9),
          stats.cancelled ? " (interrupted)" : "", outputs.front().string());
     return stats.cancelled ? 130 : 0;
+}
+
+int compare(const CompareArgs &args) {
+    Estimate test = read_estimate(args.test, args.test_var, args.spp_test);
+    Estimate ref = read_estimate(args.ref, args.ref_var, args.spp_ref);
+    CompareResult res = radiant::compare(test, ref);
+    if (!args.out_dir.empty()) {
+        fs::create_directories(args.out_dir);
+        write_image(res.p_values, args.out_dir / "p_values.exr");
+        write_image(res.difference, args.out_dir / "difference.exr");
+    }
+    std::printf("%s\n", res.summary().c_str());
+    return res.passed() ? 0 : 1;
 }
 
 int plugins() {

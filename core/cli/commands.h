@@ -21,6 +21,14 @@ struct RenderArgs {
 
 /// Renders a scene and writes every output; returns the process exit code.
 int render(const RenderArgs &args);
+struct CompareArgs {
+    std::string test, ref, test_var, ref_var;
+    uint32_t spp_test = 0, spp_ref = 0;
+    std::filesystem::path out_dir;
+};
+
+/// Compares a render with a reference; exit code 1 when the statistical tests fail.
+int compare(const CompareArgs &args);
 /// Lists every plugin on the search path.
 int plugins();
 /// Loads a scene and shows what it contains and which plugins it loaded.

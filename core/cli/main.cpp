@@ -58,6 +58,16 @@ int main(int argc, char **argv) {
     info->add_flag("--lenient", lenient, "Unknown scene parameters warn instead of failing");
     add_defines(*info, info_defines);
 
+    cli::CompareArgs ca;
+    auto *compare = app.add_subcommand("compare", "Compare a render with a reference, statistically");
+    compare->add_option("test", ca.test, "Render: moment EXR, or mean EXR with --test-var")->required();
+    compare->add_option("ref", ca.ref, "Reference: moment EXR, or mean EXR with --ref-var")->required();
+    compare->add_option("--test-var", ca.test_var, "Per-sample variance EXR of the render");
+    compare->add_option("--ref-var", ca.ref_var, "Per-sample variance EXR of the reference");
+    compare->add_option("--spp-test", ca.spp_test, "Samples per pixel of the render (default: metadata)");
+    compare->add_option("--spp-ref", ca.spp_ref, "Samples per pixel of the reference (default: metadata)");
+    compare->add_option("-o,--output", ca.out_dir, "Folder for p_values.exr and difference.exr");
+
     CLI11_PARSE(app, argc, argv);
     try {
         std::vector<std::filesystem::path> paths(plugin_path.begin(), plugin_path.end());
@@ -69,6 +79,7 @@ int main(int argc, char **argv) {
             return cli::render(ra);
         }
         if (plugins->parsed()) return cli::plugins();
+        if (compare->parsed()) return cli::compare(ca);
         return cli::info(info_scene, parse_defines(info_defines, {}));
     } catch (const Error &e) {
         std::fprintf(stderr, "radiant: error: %s\n", e.what());

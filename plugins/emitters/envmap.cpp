@@ -49,7 +49,10 @@ public:
         for (int y = 0; y < m_h; ++y) {
             float sin_theta = std::sin(Pi * (y + 0.5f) / m_h);
             std::vector<float> row(static_cast<size_t>(m_w));
-            for (int x = 0; x < m_w; ++x) row[x] = pixel(x, y).luminance() * sin_theta;
+            for (int x = 0; x < m_w; ++x) {
+                row[x] = pixel(x, y).luminance() * sin_theta;
+                m_mean_sum += pixel(x, y).mean() * sin_theta;
+            }
             m_rows.emplace_back(row);
             marginal[y] = m_rows.back().sum();
         }
@@ -104,8 +107,10 @@ public:
     }
 
     float power() const override {
-        // Luminance integrated over the sphere of directions, through the bounding disk.
-        float integral = m_marginal.sum() * (2 * Pi * Pi) / float(m_w * m_h);
+        // Radiance integrated over the sphere of directions, through the bounding disk. The
+        // channel mean, as every other emitter's power() and sample_ray's weights use; the
+        // sampling table's luminance would misweigh coloured maps against the other emitters.
+        float integral = float(m_mean_sum) * (2 * Pi * Pi) / float(m_w * m_h);
         return Pi * m_radius * m_radius * integral;
     }
 
@@ -147,6 +152,8 @@ private:
     std::vector<Color> m_pixels;
     std::vector<DiscreteDistribution> m_rows;
     DiscreteDistribution m_marginal;
+    /// Sum of the pixels' channel means weighted by sin(theta), for power().
+    double m_mean_sum = 0;
     Transform m_to_world, m_to_local;
     Point3f m_center;
     float m_radius = 1;

@@ -1,0 +1,80 @@
+// The statistical image comparison on synthetic estimates with known truth: it accepts
+// unbiased noise and rejects small biases, per pixel and globally.
+#include "radiant/compare.h"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+using namespace radiant;
+
+namespace {
+
+/// An estimate of the image `truth(i)` from `spp` samples of per-sample standard deviation
+/// `sigma`, scaled by `scale` and shifted by `shift` at pixel `bad` only (if >= 0).
+Estimate synthetic(uint64_t seed, uint32_t spp, double sigma, double scale = 1, int bad = -1,
+                   double shift = 0) {
+    constexpr int w = 64, h = 64;
+    std::mt19937_64 rng(seed);
+    std::normal_distribution<double> noise(0, sigma / std::sqrt(double(spp)));
+    Estimate e;
+    e.spp = spp;
+    e.mean.width = w, e.mean.height = h, e.mean.channels = {"R", "G", "B"};
+    for (int i = 0; i < w * h * 3; ++i) {
+        double truth = 0.2 + 0.6 * (i % 97) / 97.0;
+        double v = truth * scale + noise(rng) + (i / 3 == bad ? shift : 0);
+        e.mean.data.push_back(float(v));
+        e.variance_of_mean.push_back(float(sigma * sigma / spp));
+    }
+    return e;
+}
+
+} // namespace
+
+TEST(Compare, AcceptsUnbiasedEstimates) {
+    int passed = 0;
+    for (uint64_t s = 0; s < 20; ++s) passed += compare(synthetic(s, 16, 0.5), synthetic(1000 + s, 1024, 0.5)).passed();
+    // Each test has about 2% false rejections (1% per test); 20 runs rarely lose more than 3.
+    EXPECT_GE(passed, 17);
+}
+
+TEST(Compare, RejectsSmallUniformBiasThroughTheGlobalTest) {
+    CompareResult r = compare(synthetic(1, 16, 0.5, 1.02), synthetic(2, 1024, 0.5));
+    EXPECT_FALSE(r.global_ok) << r.summary();
+    EXPECT_TRUE(r.pixels_ok) << "a 2% bias is far below one pixel's noise: " << r.summary();
+    EXPECT_NEAR(r.bias, 0.02, 0.005);
+}
+
+TEST(Compare, RejectsLocalErrorsThroughThePixelTest) {
+    // Twenty pixels off by many standard deviations: too few for the global test to notice
+    // reliably, but more than the 0.25% of pixel-channels the per-pixel test tolerates.
+    Estimate t = synthetic(3, 64, 0.1);
+    for (int p = 0; p < 40; ++p) t.mean.data[p * 300] += 0.5f;
+    CompareResult r = compare(t, synthetic(4, 4096, 0.1));
+    EXPECT_FALSE(r.pixels_ok) << r.summary();
+    EXPECT_FALSE(r.passed());
+}
+
+TEST(Compare, ZTestWithoutTestVariance) {
+    Estimate t = synthetic(5, 64, 0.3);
+    t.variance_of_mean.clear();
+    Estimate ref = synthetic(6, 64, 0.3);
+    EXPECT_TRUE(compare(t, ref).pixels_ok);
+    Estimate biased = synthetic(7, 64, 0.3, 1.05);
+    biased.variance_of_mean.clear();
+    EXPECT_FALSE(compare(biased, ref).passed());
+}
+
+TEST(Compare, ZeroVariancePixelsMustMatchExactly) {
+    Estimate a = synthetic(8, 16, 0), b = a;
+    EXPECT_TRUE(compare(a, b).passed());
+    b.mean.data[5] += 0.01f;
+    EXPECT_FALSE(compare(a, b).passed());
+}
+
+TEST(Compare, RelMseAndSizeMismatch) {
+    Estimate a = synthetic(9, 16, 0), b = a;
+    EXPECT_EQ(relmse(a.mean, b.mean), 0);
+    b.mean.width = 32;
+    EXPECT_THROW(compare(a, b), Error);
+}
