@@ -5,9 +5,14 @@
 <scene version="3.0.0">
     <default name="spp" value="64"/>
     <default name="res" value="256"/>
+    <!-- The validation list renders it with filter=box, so that pixels are independent. -->
+    <default name="filter" value="gaussian"/>
+    <default name="max_depth" value="8"/>
+    <default name="hide_emitters" value="false"/>
 
     <integrator type="path">
-        <integer name="max_depth" value="8"/>
+        <integer name="max_depth" value="$max_depth"/>
+        <boolean name="hide_emitters" value="$hide_emitters"/>
     </integrator>
 
     <sensor type="perspective">
@@ -21,7 +26,7 @@
         <film type="hdrfilm">
             <integer name="width" value="$res"/>
             <integer name="height" value="$res"/>
-            <rfilter type="gaussian"/>
+            <rfilter type="$filter"/>
         </film>
     </sensor>
 

@@ -15,12 +15,21 @@ foreach(variant first second)
     LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests/plugins/${variant})
 endforeach()
 
+# The path tracer with a deliberate error, for the reference tests' power checks.
+add_library(test_path_nomis MODULE ${PROJECT_SOURCE_DIR}/integrators/path/path.cpp)
+target_link_libraries(test_path_nomis PRIVATE radiant::core)
+target_compile_definitions(test_path_nomis PRIVATE RADIANT_PLUGIN_NAME="path_nomis"
+  RADIANT_TEST_DROP_NEE_MIS)
+set_target_properties(test_path_nomis PROPERTIES OUTPUT_NAME path_nomis PREFIX "" SUFFIX ".so"
+  CXX_VISIBILITY_PRESET hidden LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests/plugins/broken)
+
 add_library(radiant-testlib STATIC common.cpp stat/chi2.cpp)
 target_link_libraries(radiant-testlib PUBLIC radiant::core GTest::gtest Boost::headers)
 target_include_directories(radiant-testlib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(radiant-testlib PUBLIC
   RADIANT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   RADIANT_TEST_PLUGINS="${CMAKE_BINARY_DIR}/tests/plugins"
+  RADIANT_TEST_OUTPUT="${CMAKE_BINARY_DIR}/tests/output"
   RADIANT_BINARY="$<TARGET_FILE:radiant>")
 
 function(radiant_test name)
@@ -28,7 +37,8 @@ function(radiant_test name)
   target_link_libraries(${name} PRIVATE radiant-testlib GTest::gtest_main)
   # Every plugin and the program must be built before tests run.
   get_property(plugins GLOBAL PROPERTY RADIANT_PLUGINS)
-  add_dependencies(${name} radiant test_bad_abi test_probe_first test_probe_second ${plugins})
+  add_dependencies(${name} radiant test_bad_abi test_probe_first test_probe_second test_path_nomis
+    ${plugins})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
@@ -45,3 +55,4 @@ radiant_test(test_needs)
 radiant_test(test_moment)
 radiant_test(test_image_io)
 radiant_test(test_compare)
+radiant_test(test_reference)

@@ -63,9 +63,12 @@ SurfaceInteraction Mesh::compute_surface_interaction(const Ray &ray, float t, ui
     float b1 = uv.x, b2 = uv.y, b0 = 1 - b1 - b2;
     SurfaceInteraction si;
     si.t = t;
-    // The barycentric point lies on the triangle; its rounding error is bounded as in pbrt-v4.
+    // The barycentric point has pbrt-v4's interpolation error, but Embree's hit distance
+    // carries rounding relative to the vertices' magnitude in every axis (a floor at y = 0
+    // with |x| = 3 is hit up to ~1e-7 off its plane). So the bound uses the largest vertex
+    // coordinate for all axes: still relative, hence scale-invariant.
     si.p = p0 * b0 + p1 * b1 + p2 * b2;
-    si.p_error = (abs(p0 * b0) + abs(p1 * b1) + abs(p2 * b2)) * gamma_bound(7);
+    si.p_error = Vector3f(max_component(max(abs(p0), max(abs(p1), abs(p2)))) * gamma_bound(7));
     Normal3f n = normalize(cross(p1 - p0, p2 - p0));
     if (m_flip) n = -n;
     si.n = n;

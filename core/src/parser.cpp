@@ -308,7 +308,7 @@ private:
         ObjectPtr obj = PluginRegistry::instance().create(type, kind, props, id);
         if (kind == PluginKind::Shape) {
             auto shape = std::static_pointer_cast<Shape>(obj);
-            if (!shape->bsdf()) shape->set_bsdf(default_bsdf(f.loc(n)));
+            if (!shape->bsdf()) shape->set_bsdf(default_bsdf(f.loc(n), shape->emitter() != nullptr));
             if (shape->emitter() && !(shape->surface_area() > 0))
                 throw Error("this shape carries an emitter but has zero surface area", f.loc(n),
                             type);
@@ -408,12 +408,17 @@ private:
         }
     }
 
-    std::shared_ptr<BSDF> default_bsdf(const SourceLocation &loc) {
-        // Mitsuba's default material for shapes that name none.
-        if (!m_default_bsdf)
-            m_default_bsdf = std::static_pointer_cast<BSDF>(PluginRegistry::instance().create(
-                "diffuse", PluginKind::BSDF, Properties("diffuse", loc)));
-        return m_default_bsdf;
+    /// Mitsuba's default material for shapes that name none: diffuse, and black on emitters
+    /// so that a light does not also reflect.
+    std::shared_ptr<BSDF> default_bsdf(const SourceLocation &loc, bool emitter) {
+        std::shared_ptr<BSDF> &bsdf = m_default_bsdf[emitter];
+        if (!bsdf) {
+            Properties props("diffuse", loc);
+            if (emitter) props.set({"reflectance", PropertyType::Float, 0.0, loc});
+            bsdf = std::static_pointer_cast<BSDF>(
+                PluginRegistry::instance().create("diffuse", PluginKind::BSDF, props));
+        }
+        return bsdf;
     }
 
     SceneObjects finish(const SourceLocation &loc) {
@@ -438,7 +443,7 @@ private:
     std::map<std::string, ObjectPtr> m_ids;
     std::vector<fs::path> m_search;
     std::vector<std::unique_ptr<File>> m_files;
-    std::shared_ptr<BSDF> m_default_bsdf;
+    std::shared_ptr<BSDF> m_default_bsdf[2];
     SceneObjects m_scene;
     int m_integrator_depth = 0;
 };
@@ -454,8 +459,8 @@ SceneObjects load_scene_file(const fs::path &file, const ParserOptions &opts) {
 }
 
 SceneObjects load_scene_string(const std::string &xml, const ParserOptions &opts,
-                               const std::string &name) {
-    return Parser(opts).parse(xml, name, fs::current_path());
+                               const std::string &name, const fs::path &base_dir) {
+    return Parser(opts).parse(xml, name, base_dir.empty() ? fs::current_path() : base_dir);
 }
 
 } // namespace radiant

@@ -17,13 +17,13 @@ void set_ray_offset(RayOffset mode, float epsilon) {
 Point3f offset_ray_origin(Point3f p, Vector3f p_error, Normal3f n, Vector3f w) {
     float fixed = g_fixed_epsilon.load(std::memory_order_relaxed);
     float d = fixed > 0 ? fixed : dot(abs(n), p_error);
-    Vector3f offset = n * d;
-    if (dot(w, n) < 0) offset = -offset;
-    Point3f po = p + offset;
-    // Round away from p so that the offset survives the addition's rounding.
+    Normal3f side = dot(w, n) < 0 ? -n : n;
+    Point3f po = p + side * d;
+    // Round away from p so that the offset survives the addition's rounding, and move at least
+    // one ulp even when the bound is zero (a point exactly on an axis plane).
     for (int i = 0; i < 3; ++i) {
-        if (offset[i] > 0) po[i] = std::nextafter(po[i], Inf);
-        else if (offset[i] < 0) po[i] = std::nextafter(po[i], -Inf);
+        if (side[i] > 0) po[i] = std::nextafter(po[i], Inf);
+        else if (side[i] < 0) po[i] = std::nextafter(po[i], -Inf);
     }
     return po;
 }

@@ -10,6 +10,14 @@
 
 namespace radiant {
 
+#ifdef RADIANT_TEST_DROP_NEE_MIS
+// Built only as the test plugin `path_nomis`: next-event estimation without its MIS weight, a
+// small error that the reference tests must catch.
+constexpr bool NeeMis = false;
+#else
+constexpr bool NeeMis = true;
+#endif
+
 class PathIntegrator final : public SamplingIntegrator {
 public:
     explicit PathIntegrator(const Properties &props) {
@@ -34,25 +42,25 @@ public:
         for (uint32_t depth = 0;; ++depth) {
             SurfaceInteraction si = scene.ray_intersect(ray);
 
-            // Emission found by the previous BSDF sample (or seen by the camera).
-            if (!(m_hide_emitters && depth == 0)) {
-                if (!si.is_valid()) {
-                    Color Le = scene.eval_environment(ray);
-                    if (!Le.is_black()) {
-                        float w = prev_delta ? 1 : mis(prev_pdf, scene.pdf_environment(ray.d));
-                        L += beta * Le * w;
+            // Emission found by the previous BSDF sample (or seen by the camera). As in
+            // Mitsuba 3, hide_emitters hides the environment behind camera rays that escape;
+            // area lights seen directly stay visible.
+            if (!si.is_valid()) {
+                Color Le = m_hide_emitters && depth == 0 ? Color() : scene.eval_environment(ray);
+                if (!Le.is_black()) {
+                    float w = prev_delta ? 1 : mis(prev_pdf, scene.pdf_environment(ray.d));
+                    L += beta * Le * w;
+                }
+            } else if (const Emitter *em = si.emitter()) {
+                Color Le = em->eval(si);
+                if (!Le.is_black()) {
+                    float w = 1;
+                    if (!prev_delta) {
+                        DirectionSample ds;
+                        ds.p = si.p, ds.n = si.n, ds.d = ray.d, ds.dist = si.t;
+                        w = mis(prev_pdf, scene.pdf_emitter_direction(prev, ds, em));
                     }
-                } else if (const Emitter *em = si.emitter()) {
-                    Color Le = em->eval(si);
-                    if (!Le.is_black()) {
-                        float w = 1;
-                        if (!prev_delta) {
-                            DirectionSample ds;
-                            ds.p = si.p, ds.n = si.n, ds.d = ray.d, ds.dist = si.t;
-                            w = mis(prev_pdf, scene.pdf_emitter_direction(prev, ds, em));
-                        }
-                        L += beta * Le * w;
-                    }
+                    L += beta * Le * w;
                 }
             }
             if (!si.is_valid() || depth + 1 >= m_max_depth) break;
@@ -64,7 +72,7 @@ public:
                 if (!em_weight.is_black()) {
                     Vector3f wo = si.to_local(ds.d);
                     Color f = bsdf->eval(ctx, si, wo);
-                    float w = ds.delta ? 1 : mis(ds.pdf, bsdf->pdf(ctx, si, wo));
+                    float w = ds.delta || !NeeMis ? 1 : mis(ds.pdf, bsdf->pdf(ctx, si, wo));
                     L += beta * f * em_weight * w;
                 }
             }

@@ -1,5 +1,7 @@
 // Environment map (Mitsuba 3 `envmap`): a latitude-longitude image around the scene, +Y up in
-// its local frame, importance-sampled by luminance times sin(theta).
+// its local frame. Lookups follow Mitsuba's grid: texel (x, y) sits at u = (x + 0.5) / width
+// (wrapping around) and v = y / (height - 1), so the first and last rows are the poles; values
+// in between are bilinear. Sampling picks a cell of that grid by luminance times sin(theta).
 #include "radiant/discrete.h"
 #include "radiant/emitter.h"
 #include "radiant/plugin.h"
@@ -17,46 +19,29 @@ public:
         float scale = props.get_float("scale", 1.f);
         m_to_world = props.get_transform("to_world", Transform());
         m_to_local = m_to_world.inverse();
-        std::string filter = props.get_string("filter_type", "bilinear");
-        if (filter != "bilinear" && filter != "nearest")
-            throw props.error("filter_type", "filter_type must be bilinear or nearest");
-        m_bilinear = filter == "bilinear";
-        props.unsupported({"mis_compensation"});
+        props.unsupported({"mis_compensation", "bitmap"});
+        load(props, file, scale);
 
-        auto in = OIIO::ImageInput::open(file);
-        if (!in) throw props.error("filename", fmt::format("cannot read '{}': {}", file,
-                                                           OIIO::geterror()));
-        const OIIO::ImageSpec &spec = in->spec();
-        m_w = spec.width, m_h = spec.height;
-        int nc = spec.nchannels;
-        std::vector<float> data(size_t(m_w) * m_h * nc);
-        if (!in->read_image(0, 0, 0, nc, OIIO::TypeDesc::FLOAT, data.data()))
-            throw props.error("filename", fmt::format("cannot read '{}'", file));
-        m_pixels.resize(size_t(m_w) * m_h);
-        for (size_t i = 0; i < m_pixels.size(); ++i) {
-            const float *p = &data[i * nc];
-            Color c = nc >= 3 ? Color(p[0], p[1], p[2]) : Color(p[0]);
-            for (int k = 0; k < 3; ++k)
-                if (!std::isfinite(c[k]) || c[k] < 0)
-                    throw props.error("filename", "environment map has negative or non-finite "
-                                                  "pixels");
-            m_pixels[i] = c * scale;
-        }
-
-        // Rows weighted by sin(theta) so that sampling is proportional to solid angle radiance.
-        std::vector<float> marginal(static_cast<size_t>(m_h));
-        m_rows.reserve(size_t(m_h));
-        for (int y = 0; y < m_h; ++y) {
-            float sin_theta = std::sin(Pi * (y + 0.5f) / m_h);
+        // One cell between each pair of grid rows and columns. A cell is sampled by its
+        // brightest corner, so that no part of the bilinear surface gets a tiny pdf.
+        std::vector<float> marginal(static_cast<size_t>(m_h - 1));
+        for (int j = 0; j + 1 < m_h; ++j) {
+            float sin_theta = std::sin(Pi * (j + 0.5f) / float(m_h - 1));
             std::vector<float> row(static_cast<size_t>(m_w));
-            for (int x = 0; x < m_w; ++x) {
-                row[x] = pixel(x, y).luminance() * sin_theta;
-                m_mean_sum += pixel(x, y).mean() * sin_theta;
+            for (int i = 0; i < m_w; ++i) {
+                float w = 0;
+                for (int dj = 0; dj < 2; ++dj)
+                    for (int di = 0; di < 2; ++di)
+                        w = std::max(w, texel(i + di, j + dj).luminance());
+                row[i] = w * sin_theta;
             }
             m_rows.emplace_back(row);
-            marginal[y] = m_rows.back().sum();
+            marginal[j] = m_rows.back().sum();
         }
         m_marginal = DiscreteDistribution(marginal);
+        for (int j = 0; j < m_h; ++j)
+            for (int i = 0; i < m_w; ++i)
+                m_mean_sum += texel(i, j).mean() * std::sin(Pi * j / float(m_h - 1));
         m_flags = EmitterInfinite;
     }
 
@@ -69,12 +54,13 @@ public:
                                                        Point2f u) const override {
         DirectionSample ds;
         if (m_marginal.empty()) return {ds, {}};
-        float uy = u.y, ux = u.x;
-        uint32_t y = m_marginal.sample(uy);
-        uint32_t x = m_rows[y].sample(ux);
-        Point2f uv((x + ux) / m_w, (y + uy) / m_h);
-        ds.d = m_to_world.apply_vector(uv_to_dir(uv));
-        ds.d = normalize(ds.d);
+        float ux = u.x, uy = u.y;
+        uint32_t j = m_marginal.sample(uy);
+        uint32_t i = m_rows[j].sample(ux);
+        float gx = float(i) + ux, gy = float(j) + uy;
+        Point2f uv((gx + 0.5f) / float(m_w), gy / float(m_h - 1));
+        if (uv.x >= 1) uv.x -= 1;
+        ds.d = normalize(m_to_world.apply_vector(uv_to_dir(uv)));
         ds.n = -ds.d;
         ds.dist = Inf;
         ds.p = ref.p + ds.d * (2 * m_radius + norm(ref.p - m_center));
@@ -108,13 +94,37 @@ public:
 
     float power() const override {
         // Radiance integrated over the sphere of directions, through the bounding disk. The
-        // channel mean, as every other emitter's power() and sample_ray's weights use; the
-        // sampling table's luminance would misweigh coloured maps against the other emitters.
-        float integral = float(m_mean_sum) * (2 * Pi * Pi) / float(m_w * m_h);
+        // channel mean, as every other emitter's power() and sample_ray's weights use.
+        float integral = float(m_mean_sum) * (2 * Pi * Pi) / float(m_w * (m_h - 1));
         return Pi * m_radius * m_radius * integral;
     }
 
 private:
+    void load(const Properties &props, const std::string &file, float scale) {
+        auto in = OIIO::ImageInput::open(file);
+        if (!in)
+            throw props.error("filename",
+                              fmt::format("cannot read '{}': {}", file, OIIO::geterror()));
+        const OIIO::ImageSpec &spec = in->spec();
+        m_w = spec.width, m_h = spec.height;
+        if (m_w < 2 || m_h < 3)
+            throw props.error("filename", "an environment map needs at least 2x3 pixels");
+        int nc = spec.nchannels;
+        std::vector<float> data(size_t(m_w) * m_h * nc);
+        if (!in->read_image(0, 0, 0, nc, OIIO::TypeDesc::FLOAT, data.data()))
+            throw props.error("filename", fmt::format("cannot read '{}'", file));
+        m_texels.resize(size_t(m_w) * m_h);
+        for (size_t k = 0; k < m_texels.size(); ++k) {
+            const float *p = &data[k * nc];
+            Color c = nc >= 3 ? Color(p[0], p[1], p[2]) : Color(p[0]);
+            for (int ch = 0; ch < 3; ++ch)
+                if (!std::isfinite(c[ch]) || c[ch] < 0)
+                    throw props.error("filename",
+                                      "environment map has negative or non-finite pixels");
+            m_texels[k] = c * scale;
+        }
+    }
+
     static Vector3f uv_to_dir(Point2f uv) {
         float theta = uv.y * Pi, phi = uv.x * 2 * Pi;
         float st = std::sin(theta);
@@ -125,40 +135,45 @@ private:
         if (u < 0) u += 1;
         return {u, std::acos(std::clamp(d.y, -1.f, 1.f)) * InvPi};
     }
-    /// Solid-angle density of sampling `uv` (piecewise constant per pixel).
+    /// Grid coordinates of `uv`: gx in [0, width) wrapping, gy in [0, height - 1].
+    Point2f grid(Point2f uv) const {
+        float gx = uv.x * float(m_w) - 0.5f;
+        gx -= float(m_w) * std::floor(gx / float(m_w));
+        return {std::min(gx, std::nextafter(float(m_w), 0.f)),
+                std::clamp(uv.y * float(m_h - 1), 0.f, float(m_h - 1))};
+    }
+    /// Solid-angle density of sampling `uv` (uniform within each grid cell).
     float pdf_uv_dir(Point2f uv) const {
         if (m_marginal.empty()) return 0;
-        int x = std::clamp(int(uv.x * m_w), 0, m_w - 1), y = std::clamp(int(uv.y * m_h), 0, m_h - 1);
+        Point2f g = grid(uv);
+        uint32_t i = std::min(uint32_t(g.x), uint32_t(m_w - 1));
+        uint32_t j = std::min(uint32_t(g.y), uint32_t(m_h - 2));
         float sin_theta = std::sin(uv.y * Pi);
         if (!(sin_theta > 0)) return 0;
-        float pdf_uv = m_marginal.pmf(uint32_t(y)) * m_rows[y].pmf(uint32_t(x)) * float(m_w * m_h);
+        float pdf_uv = m_marginal.pmf(j) * m_rows[j].pmf(i) * float(m_w * (m_h - 1));
         return pdf_uv / (2 * Pi * Pi * sin_theta);
     }
-    const Color &pixel(int x, int y) const { return m_pixels[size_t(y) * m_w + x]; }
-    /// Radiance at `uv`, wrapping around in longitude and clamping at the poles.
+    /// Texel (i, j), with i wrapping around.
+    const Color &texel(int i, int j) const {
+        return m_texels[size_t(j) * m_w + size_t(((i % m_w) + m_w) % m_w)];
+    }
     Color lookup(Point2f uv) const {
-        auto at = [&](int x, int y) {
-            return pixel(((x % m_w) + m_w) % m_w, std::clamp(y, 0, m_h - 1));
-        };
-        float fx = uv.x * m_w, fy = uv.y * m_h;
-        if (!m_bilinear) return at(int(std::floor(fx)), int(std::floor(fy)));
-        fx -= 0.5f, fy -= 0.5f;
-        int x0 = int(std::floor(fx)), y0 = int(std::floor(fy));
-        float tx = fx - x0, ty = fy - y0;
-        return (at(x0, y0) * (1 - tx) + at(x0 + 1, y0) * tx) * (1 - ty) +
-               (at(x0, y0 + 1) * (1 - tx) + at(x0 + 1, y0 + 1) * tx) * ty;
+        Point2f g = grid(uv);
+        int i = int(g.x), j = std::min(int(g.y), m_h - 2);
+        float tx = g.x - float(i), ty = g.y - float(j);
+        return (texel(i, j) * (1 - tx) + texel(i + 1, j) * tx) * (1 - ty) +
+               (texel(i, j + 1) * (1 - tx) + texel(i + 1, j + 1) * tx) * ty;
     }
 
-    std::vector<Color> m_pixels;
+    std::vector<Color> m_texels;
     std::vector<DiscreteDistribution> m_rows;
     DiscreteDistribution m_marginal;
-    /// Sum of the pixels' channel means weighted by sin(theta), for power().
+    /// Sum of the texels' channel means weighted by sin(theta), for power().
     double m_mean_sum = 0;
     Transform m_to_world, m_to_local;
     Point3f m_center;
     float m_radius = 1;
     int m_w = 0, m_h = 0;
-    bool m_bilinear = true;
 };
 
 } // namespace radiant

@@ -21,8 +21,10 @@ struct ParserOptions {
 
 /// Parses `file` and creates every object it declares. Errors carry file:line:col.
 SceneObjects load_scene_file(const std::filesystem::path &file, const ParserOptions &opts = {});
-/// The same for a scene given as a string; `name` is used in error messages.
+/// The same for a scene given as a string; `name` is used in error messages and relative
+/// file names resolve against `base_dir` (default: the current folder).
 SceneObjects load_scene_string(const std::string &xml, const ParserOptions &opts = {},
-                               const std::string &name = "<string>");
+                               const std::string &name = "<string>",
+                               const std::filesystem::path &base_dir = {});
 
 } // namespace radiant

@@ -1,0 +1,133 @@
+// Reference tests: every scene of scenes/validation/list.txt rendered by the path tracer
+// passes `compare` against its Mitsuba 3 reference, and the same comparison rejects three
+// small, deliberate errors (asserted here, not through WILL_FAIL).
+#include "common.h"
+#include "radiant/compare.h"
+#include "radiant/image_io.h"
+#include "radiant/plugin.h"
+#include "radiant/scene.h"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <set>
+#include <sstream>
+
+namespace fs = std::filesystem;
+using namespace radiant;
+
+namespace {
+
+constexpr uint32_t Spp = 512;
+const fs::path Root = RADIANT_SOURCE_DIR;
+
+struct RefScene {
+    std::string name, file;
+    std::map<std::string, std::string> defines;
+    std::set<std::string> flags;
+};
+
+void PrintTo(const RefScene &s, std::ostream *os) { *os << s.name; }
+
+std::vector<RefScene> read_list() {
+    std::vector<RefScene> list;
+    std::ifstream in(Root / "scenes/validation/list.txt");
+    std::string line;
+    while (std::getline(in, line)) {
+        line = line.substr(0, line.find('#'));
+        std::istringstream words(line);
+        RefScene s;
+        if (!(words >> s.name >> s.file)) continue;
+        for (std::string kv; words >> kv;) {
+            if (kv[0] == '!') s.flags.insert(kv.substr(1));
+            else s.defines[kv.substr(0, kv.find('='))] = kv.substr(kv.find('=') + 1);
+        }
+        list.push_back(s);
+    }
+    return list;
+}
+
+/// Renders the scene with the moment integrator around its own integrator, after replacing
+/// `from` by `to` in the scene text and applying `defines` over the list's.
+Estimate render(const RefScene &s, std::map<std::string, std::string> defines = {},
+                const std::string &from = {}, const std::string &to = {}) {
+    std::ifstream in(Root / s.file);
+    std::string xml((std::istreambuf_iterator<char>(in)), {});
+    if (!from.empty()) {
+        size_t pos = xml.find(from);
+        EXPECT_NE(pos, std::string::npos) << from;
+        xml.replace(pos, from.size(), to);
+    }
+    ParserOptions opts;
+    opts.defines = s.defines;
+    for (auto &[k, v] : defines) opts.defines[k] = v;
+    opts.spp = Spp;
+    opts.seed = 1;
+    SceneObjects objs = load_scene_string(xml, opts, s.file, (Root / s.file).parent_path());
+    Properties props("moment", {});
+    props.set_object("", objs.integrator, {});
+    objs.integrator = std::static_pointer_cast<Integrator>(
+        PluginRegistry::instance().create("moment", PluginKind::Integrator, props));
+    Scene scene(std::move(objs));
+    scene.integrator().render(scene, {});
+    return make_estimate(scene.sensor().film().develop(), nullptr, Spp);
+}
+
+Estimate reference(const RefScene &s) {
+    return read_estimate((Root / "scenes/refs" / (s.name + ".exr")).string(),
+                         (Root / "scenes/refs" / (s.name + "-var.exr")).string(), 0);
+}
+
+class Reference : public ::testing::TestWithParam<RefScene> {};
+
+} // namespace
+
+TEST_P(Reference, PathTracerMatchesMitsuba) {
+    const RefScene &s = GetParam();
+    Estimate e = render(s);
+    CompareResult r = compare(e, reference(s));
+    EXPECT_TRUE(r.passed()) << s.name << ": " << r.summary();
+    std::printf("%s: %s\n", s.name.c_str(), r.summary().c_str());
+    // Kept for inspection when a comparison fails.
+    fs::path out = fs::path(RADIANT_TEST_OUTPUT) / "reference" / s.name;
+    fs::create_directories(out);
+    write_image(e.mean, out / "render.exr");
+    write_image(r.p_values, out / "p_values.exr");
+    write_image(r.difference, out / "difference.exr");
+}
+
+TEST_P(Reference, RejectsTwoPercentBias) {
+    // Mitsuba's hide_emitters hides only the environment, so lights seen directly are exact
+    // in both images; they stay unscaled, so that they cannot decide the test.
+    const RefScene &s = GetParam();
+    Estimate e = render(s), ref = reference(s);
+    for (size_t i = 0; i < e.mean.data.size(); ++i)
+        if (ref.variance_of_mean[i] > 0) e.mean.data[i] *= 1.02f, e.variance_of_mean[i] *= 1.0404f;
+    CompareResult r = compare(e, ref);
+    EXPECT_FALSE(r.passed()) << s.name << ": " << r.summary();
+}
+
+TEST_P(Reference, RejectsOneBounceLess) {
+    const RefScene &s = GetParam();
+    ASSERT_TRUE(s.defines.count("max_depth")) << "list.txt must give max_depth for " << s.name;
+    int depth = std::stoi(s.defines.at("max_depth"));
+    CompareResult r = compare(render(s, {{"max_depth", std::to_string(depth - 1)}}), reference(s));
+    EXPECT_FALSE(r.passed()) << s.name << ": " << r.summary();
+}
+
+TEST_P(Reference, RejectsNextEventEstimationWithoutMis) {
+    const RefScene &s = GetParam();
+    if (s.flags.count("mis-blind")) GTEST_SKIP() << "marked !mis-blind in list.txt";
+    PluginRegistry::instance().set_search_path({RADIANT_TEST_PLUGINS "/broken"});
+    CompareResult r = compare(render(s, {}, "<integrator type=\"path\">",
+                                     "<integrator type=\"path_nomis\">"),
+                              reference(s));
+    EXPECT_FALSE(r.passed()) << s.name << ": " << r.summary();
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenes, Reference, ::testing::ValuesIn(read_list()),
+                         [](const auto &info) {
+                             std::string n = info.param.name;
+                             std::replace(n.begin(), n.end(), '-', '_');
+                             return n;
+                         });
