@@ -18,7 +18,7 @@ using namespace radiant;
 
 namespace {
 
-constexpr uint32_t Spp = 512;
+constexpr uint32_t Spp = 1024;
 const fs::path Root = RADIANT_SOURCE_DIR;
 
 struct RefScene {

@@ -109,6 +109,11 @@ CompareResult compare(const Estimate &test, const Estimate &ref, const CompareOp
     for (size_t i = 0; i < n; ++i) {
         double d = double(x.data[i]) - r.data[i];
         double vr = ref.variance_of_mean[i], vx = welch ? test.variance_of_mean[i] : 0;
+        // A render's own variance estimate misses the rare large samples it has not drawn yet;
+        // the reference, from many more samples, knows them. Both estimate the same per-sample
+        // variance, so the larger of the two, scaled to the render's count, is used.
+        if (welch && test.spp > 0 && ref.spp > 0)
+            vx = std::max(vx, vr * double(ref.spp) / double(test.spp));
         double var = vx + vr, p;
         if (var <= 0) {
             p = std::abs(d) <= 1e-6 * std::max(1.0, std::abs(double(r.data[i]))) ? 1 : 0;

@@ -103,12 +103,20 @@ Scene::Scene(SceneObjects objects) : m_obj(std::move(objects)), m_embree(new Emb
             em->set_shape(shape.get());
             m_obj.emitters.push_back(std::shared_ptr<Emitter>(shape, em));
         }
+    // Emitters are picked half by power and half uniformly (defensive sampling): power alone
+    // starves lights that are weak overall but dominate somewhere (a spot light, or anything
+    // next to an environment whose power grows with the scene's size), which shows as fireflies.
     std::vector<float> power;
+    double total = 0;
     for (const auto &em : m_obj.emitters) {
         em->set_scene(*this);
         if (em->flags() & EmitterInfinite) m_environment.push_back(em.get());
-        power.push_back(std::max(em->power(), 0.f));
+        float p = em->power();
+        power.push_back(std::isfinite(p) && p > 0 ? p : 0.f);
+        total += power.back();
     }
+    for (float &p : power)
+        p = float(0.5 / double(power.size()) + (total > 0 ? 0.5 * p / total : 0.5 / double(power.size())));
     m_emitter_distr = DiscreteDistribution(power);
     for (size_t i = 0; i < m_obj.emitters.size(); ++i)
         e.emitter_pmf[m_obj.emitters[i].get()] = m_emitter_distr.pmf(uint32_t(i));

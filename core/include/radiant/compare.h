@@ -49,7 +49,9 @@ struct CompareResult {
     std::string summary() const;
 };
 
-/// Compares `test` against `ref`; throws when the sizes differ.
+/// Compares `test` against `ref`; throws when the sizes differ. The render's variance is
+/// taken as the larger of its own estimate and the reference's per-sample variance scaled to
+/// the render's sample count (heavy-tailed pixels are otherwise underestimated at low counts).
 CompareResult compare(const Estimate &test, const Estimate &ref, const CompareOptions &opts = {});
 
 /// relMSE = mean over pixels and channels of (x - r)^2 / (r + 0.01)^2.

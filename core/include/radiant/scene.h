@@ -35,7 +35,7 @@ public:
     /// Whether anything blocks the ray within (tmin, tmax).
     bool ray_test(const Ray &ray) const;
 
-    /// Picks an emitter in proportion to its power; returns it with its probability.
+    /// Picks an emitter, half by power and half uniformly; returns it with its probability.
     std::pair<const Emitter *, float> sample_emitter(float &u) const;
     float pdf_emitter(const Emitter *e) const;
     /// Picks an emitter and a point on it; returns the sample (pdf includes the pick) and
