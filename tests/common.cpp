@@ -55,9 +55,8 @@ RunResult run_radiant(const std::string &args, const std::string &env) {
 
 std::string write_temp(const std::string &name, const std::string &text) {
     const auto *info = ::testing::UnitTest::GetInstance()->current_test_info();
-    fs::path dir = fs::temp_directory_path() /
-                   fmt::format("radiant-test-{}-{}-{}", getpid(), info->test_suite_name(),
-                               info->name());
+    fs::path dir = fs::temp_directory_path() / fmt::format("radiant-test-{}-{}-{}", getpid(),
+                                                           info->test_suite_name(), info->name());
     fs::path file = dir / name;
     fs::create_directories(file.parent_path());
     std::ofstream(file) << text;

@@ -69,12 +69,15 @@ TEST(Analytic, DiffuseSphereUnderConstantEmitter) {
     for (double albedo : {0.3, 0.8, 1.0}) {
         std::string xml = test::scene_xml(fmt::format(R"(<shape type="sphere">
             <bsdf type="diffuse"><rgb name="reflectance" value="{}"/></bsdf></shape>
-            <emitter type="constant"/>)", albedo), Res, Spp, moment_path());
+            <emitter type="constant"/>)",
+                                                      albedo),
+                                          Res, Spp, moment_path());
         Image img = test::render_string(xml);
         Aggregate sphere = aggregate(img, on_sphere), around = aggregate(img, off_sphere);
         ASSERT_GT(sphere.pixels, 100u);
         ASSERT_GT(around.pixels, 100u);
-        EXPECT_LT(z_score(sphere, albedo), ZBound) << "albedo " << albedo << " mean " << sphere.mean;
+        EXPECT_LT(z_score(sphere, albedo), ZBound)
+            << "albedo " << albedo << " mean " << sphere.mean;
         EXPECT_LT(z_score(around, 1.0), ZBound) << around.mean;
         // The same check must reject a 2% bias.
         EXPECT_GT(z_score(sphere, albedo * 1.02), ZBound) << "albedo " << albedo;
@@ -90,7 +93,8 @@ TEST(Analytic, ClosedFurnaceBox) {
         <transform name="to_world"><scale value="6"/></transform>
         <boolean name="flip_normals" value="true"/>
         <bsdf type="diffuse"><rgb name="reflectance" value="{}"/></bsdf>
-        <emitter type="area"><rgb name="radiance" value="{}"/></emitter></shape>)", a, Le),
+        <emitter type="area"><rgb name="radiance" value="{}"/></emitter></shape>)",
+                                                  a, Le),
                                       Res, Spp, moment_path());
     Image img = test::render_string(xml);
     Aggregate all = aggregate(img, [](int, int) { return true; });

@@ -8,8 +8,8 @@
 #include <cmath>
 #include <csignal>
 #include <filesystem>
-#include <thread>
 #include <sys/wait.h>
+#include <thread>
 #include <unistd.h>
 
 using namespace radiant;
@@ -20,8 +20,8 @@ TEST(Cli, SceneErrorIsOneLineWithLocation) {
 </scene>)");
     auto r = test::run_radiant("render " + file + " -q");
     EXPECT_EQ(r.exit_code, 1);
-    EXPECT_EQ(r.output, "radiant: error: " + file +
-                            ":2:29: rectangle: unknown parameter 'radius'\n");
+    EXPECT_EQ(r.output,
+              "radiant: error: " + file + ":2:29: rectangle: unknown parameter 'radius'\n");
 }
 
 TEST(Cli, MissingSceneAndBadArguments) {
@@ -33,7 +33,8 @@ TEST(Cli, MissingSceneAndBadArguments) {
 }
 
 TEST(Cli, RenderWritesEveryOutputWithMetadata) {
-    std::string file = test::write_temp("s.xml", test::scene_xml(R"(<shape type="sphere"/><emitter type="constant"/>)", 8, 2));
+    std::string file = test::write_temp(
+        "s.xml", test::scene_xml(R"(<shape type="sphere"/><emitter type="constant"/>)", 8, 2));
     std::string dir = std::filesystem::path(file).parent_path().string();
     auto r = test::run_radiant("render " + file + " -o " + dir + "/a.exr -o " + dir +
                                "/b.exr --spp 3 --seed 5 --threads 2 -q");
@@ -63,7 +64,8 @@ TEST(Cli, DefinesAndIntegratorOverride) {
     <integer name="height" value="$res"/></film></sensor>
 </scene>)");
     std::string dir = std::filesystem::path(file).parent_path().string();
-    auto r = test::run_radiant("render " + file + " -D res=6 --integrator path -o " + dir + "/d.exr -q");
+    auto r =
+        test::run_radiant("render " + file + " -D res=6 --integrator path -o " + dir + "/d.exr -q");
     ASSERT_EQ(r.exit_code, 0) << r.output;
     EXPECT_EQ(read_image(dir + "/d.exr").width, 6);
     r = test::run_radiant("render " + file + " --integrator nosuch -q");
@@ -75,13 +77,16 @@ TEST(Cli, InfoListsLoadedPlugins) {
     std::string file = test::write_temp("i.xml", test::scene_xml(R"(<shape type="rectangle"/>)"));
     auto r = test::run_radiant("info " + file);
     ASSERT_EQ(r.exit_code, 0) << r.output;
-    EXPECT_NE(r.output.find("plugins     path box hdrfilm independent perspective rectangle diffuse"),
-              std::string::npos)
+    EXPECT_NE(
+        r.output.find("plugins     path box hdrfilm independent perspective rectangle diffuse"),
+        std::string::npos)
         << r.output;
 }
 
 TEST(Cli, InterruptStopsQuicklyAndWritesWhatWasRendered) {
-    std::string file = test::write_temp("slow.xml", test::scene_xml(R"(<shape type="sphere"/><emitter type="constant"/>)", 128, 1000000));
+    std::string file = test::write_temp(
+        "slow.xml",
+        test::scene_xml(R"(<shape type="sphere"/><emitter type="constant"/>)", 128, 1000000));
     std::string out = std::filesystem::path(file).parent_path() / "slow.exr";
     pid_t pid = fork();
     ASSERT_GE(pid, 0);

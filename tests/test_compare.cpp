@@ -33,7 +33,8 @@ Estimate synthetic(uint64_t seed, uint32_t spp, double sigma, double scale = 1, 
 
 TEST(Compare, AcceptsUnbiasedEstimates) {
     int passed = 0;
-    for (uint64_t s = 0; s < 20; ++s) passed += compare(synthetic(s, 16, 0.5), synthetic(1000 + s, 1024, 0.5)).passed();
+    for (uint64_t s = 0; s < 20; ++s)
+        passed += compare(synthetic(s, 16, 0.5), synthetic(1000 + s, 1024, 0.5)).passed();
     // Each test has about 2% false rejections (1% per test); 20 runs rarely lose more than 3.
     EXPECT_GE(passed, 17);
 }

@@ -68,8 +68,10 @@ TEST(ImageIO, NanSamplesAreCountedAndLeftOut) {
     std::string texfile = test::write_temp("nan.exr", "");
     write_image(tex, texfile);
     std::string xml = test::scene_xml(R"(<shape type="sphere"><bsdf type="diffuse">
-        <texture type="bitmap" name="reflectance"><string name="filename" value=")" + texfile + R"("/></texture>
-        </bsdf></shape><emitter type="constant"/>)", 8, 4);
+        <texture type="bitmap" name="reflectance"><string name="filename" value=")" +
+                                          texfile + R"("/></texture>
+        </bsdf></shape><emitter type="constant"/>)",
+                                      8, 4);
     Scene scene(load_scene_string(xml));
     RenderStats stats = scene.integrator().render(scene, {});
     EXPECT_GT(stats.invalid_samples, 0u);

@@ -10,7 +10,8 @@
 using namespace radiant;
 
 namespace {
-const char *Body = R"(<shape type="sphere"><bsdf type="diffuse"><rgb name="reflectance" value="0.7"/></bsdf></shape>
+const char *Body =
+    R"(<shape type="sphere"><bsdf type="diffuse"><rgb name="reflectance" value="0.7"/></bsdf></shape>
 <shape type="rectangle"><transform name="to_world"><scale value="3"/><translate z="-1.2"/></transform></shape>
 <emitter type="point"><point name="position" value="2, 2, 3"/><rgb name="intensity" value="10"/></emitter>
 <emitter type="constant"><rgb name="radiance" value="0.3"/></emitter>)";
@@ -56,5 +57,6 @@ TEST(Moment, ProgramWritesMeanAndSecondMomentChannels) {
 }
 
 TEST(Moment, NeedsOneSamplingIntegrator) {
-    EXPECT_THROW(load_scene_string(test::scene_xml("", 4, 1, "<integrator type=\"moment\"/>")), Error);
+    EXPECT_THROW(load_scene_string(test::scene_xml("", 4, 1, "<integrator type=\"moment\"/>")),
+                 Error);
 }

@@ -18,9 +18,9 @@ std::string obj_file(bool normals, bool uvs) {
     if (normals) text += "vn 0 0 1\n";
     if (uvs) text += "vt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\n";
     std::string f = normals && uvs ? "f 1/1/1 2/2/1 3/3/1\nf 1/1/1 3/3/1 4/4/1\n"
-                     : normals   ? "f 1//1 2//1 3//1\nf 1//1 3//1 4//1\n"
-                     : uvs       ? "f 1/1 2/2 3/3\nf 1/1 3/3 4/4\n"
-                                 : "f 1 2 3\nf 1 3 4\n";
+                    : normals      ? "f 1//1 2//1 3//1\nf 1//1 3//1 4//1\n"
+                    : uvs          ? "f 1/1 2/2 3/3\nf 1/1 3/3 4/4\n"
+                                   : "f 1 2 3\nf 1 3 4\n";
     return test::write_temp(fmt::format("quad{}{}.obj", normals, uvs), text + f);
 }
 
@@ -40,9 +40,11 @@ TEST(Needs, DiffuseSceneLoadsExactlyThePluginsItNames) {
 
 TEST(Needs, SecondMomentsOnlyWithMoment) {
     auto render = [](const std::string &integrator) {
-        Scene scene(load_scene_string(test::scene_xml("<shape type=\"sphere\"/><emitter type=\"constant\"/>", 8, 2, integrator)));
+        Scene scene(load_scene_string(test::scene_xml(
+            "<shape type=\"sphere\"/><emitter type=\"constant\"/>", 8, 2, integrator)));
         scene.integrator().render(scene, {});
-        return std::pair(scene.sensor().film().has_moments(), scene.sensor().film().develop().channels.size());
+        return std::pair(scene.sensor().film().has_moments(),
+                         scene.sensor().film().develop().channels.size());
     };
     EXPECT_EQ(render("<integrator type=\"path\"/>"), std::pair(false, size_t(3)));
     EXPECT_EQ(render(R"(<integrator type="moment"><integrator type="path"/></integrator>)"),
@@ -53,8 +55,9 @@ TEST(Needs, MeshesStoreNormalsAndUvsOnlyWhenTheFileHasThem) {
     // Per triangle: 4 vertices * 12 bytes / 2 triangles = 24 for positions, 12 for indices;
     // normals add 24, uvs 16.
     auto bytes = [](bool normals, bool uvs) {
-        auto objs = load_scene_string(test::scene_xml(R"(<shape type="obj"><string name="filename" value=")" +
-                                                      obj_file(normals, uvs) + "\"/></shape>"));
+        auto objs = load_scene_string(
+            test::scene_xml(R"(<shape type="obj"><string name="filename" value=")" +
+                            obj_file(normals, uvs) + "\"/></shape>"));
         const Mesh *m = objs.shapes.at(0)->as_mesh();
         EXPECT_EQ(m->has_normals(), normals);
         EXPECT_EQ(m->has_uvs(), uvs);

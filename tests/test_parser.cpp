@@ -22,7 +22,9 @@ std::string parse_error(const std::string &xml, const ParserOptions &opts = {}) 
     return {};
 }
 
-std::string scene(const std::string &body) { return "<scene version=\"3.0.0\">\n" + body + "\n</scene>"; }
+std::string scene(const std::string &body) {
+    return "<scene version=\"3.0.0\">\n" + body + "\n</scene>";
+}
 
 } // namespace
 
@@ -44,8 +46,9 @@ TEST(Parser, WrongTypeIsAnError) {
     std::string msg = parse_error(scene(R"(<sensor type="perspective">
     <film type="hdrfilm"><float name="width" value="4"/></film>
 </sensor>)"));
-    EXPECT_NE(msg.find("test.xml:3:26: hdrfilm: parameter 'width' has type float, expected integer"),
-              std::string::npos)
+    EXPECT_NE(
+        msg.find("test.xml:3:26: hdrfilm: parameter 'width' has type float, expected integer"),
+        std::string::npos)
         << msg;
 }
 
@@ -69,7 +72,8 @@ TEST(Parser, HarmlessMitsubaParametersAreAccepted) {
 
 TEST(Parser, LenientTurnsUnknownParametersIntoWarnings) {
     PluginRegistry::instance().set_lenient(true);
-    auto objs = load_scene_string(scene(R"(<bsdf type="diffuse" id="a"><float name="reflectanse" value="0.3"/></bsdf>)"));
+    auto objs = load_scene_string(
+        scene(R"(<bsdf type="diffuse" id="a"><float name="reflectanse" value="0.3"/></bsdf>)"));
     PluginRegistry::instance().set_lenient(false);
     EXPECT_TRUE(objs.sensor);
 }
@@ -85,8 +89,9 @@ TEST(Parser, NestedObjectOfWrongKindIsRejected) {
 
 TEST(Parser, PluginOfWrongKind) {
     std::string msg = parse_error(scene(R"(<bsdf type="point" id="x"/>)"));
-    EXPECT_NE(msg.find("test.xml:2:1: plugin 'point' is a emitter plugin and cannot be used as a <bsdf>"),
-              std::string::npos)
+    EXPECT_NE(
+        msg.find("test.xml:2:1: plugin 'point' is a emitter plugin and cannot be used as a <bsdf>"),
+        std::string::npos)
         << msg;
 }
 
@@ -100,9 +105,11 @@ TEST(Parser, UnknownPluginSuggestsCloseNamesAndListsFolders) {
 }
 
 TEST(Parser, UnknownElementAndAttribute) {
-    EXPECT_NE(parse_error(scene("<bsdff type=\"diffuse\"/>")).find("test.xml:2:1: unknown element <bsdff>"),
+    EXPECT_NE(parse_error(scene("<bsdff type=\"diffuse\"/>"))
+                  .find("test.xml:2:1: unknown element <bsdff>"),
               std::string::npos);
-    EXPECT_NE(parse_error(scene("<bsdf type=\"diffuse\" idd=\"x\"/>")).find("test.xml:2:1: <bsdf> has no attribute 'idd'"),
+    EXPECT_NE(parse_error(scene("<bsdf type=\"diffuse\" idd=\"x\"/>"))
+                  .find("test.xml:2:1: <bsdf> has no attribute 'idd'"),
               std::string::npos);
     EXPECT_NE(parse_error("<scene><bsdf type=\"diffuse\"/></scene>").find("version"),
               std::string::npos);
@@ -112,17 +119,25 @@ TEST(Parser, BadValues) {
     auto err = [&](const std::string &prop) {
         return parse_error(scene("<emitter type=\"point\">" + prop + "</emitter>"));
     };
-    EXPECT_NE(err(R"(<integer name="x" value="1.5"/>)").find("'1.5' is not an integer"), std::string::npos);
-    EXPECT_NE(err(R"(<float name="x" value="abc"/>)").find("not a list of numbers"), std::string::npos);
+    EXPECT_NE(err(R"(<integer name="x" value="1.5"/>)").find("'1.5' is not an integer"),
+              std::string::npos);
+    EXPECT_NE(err(R"(<float name="x" value="abc"/>)").find("not a list of numbers"),
+              std::string::npos);
     EXPECT_NE(err(R"(<boolean name="x" value="yes"/>)").find("not a boolean"), std::string::npos);
     EXPECT_NE(err(R"(<rgb name="x" value="1 2"/>)").find("needs 1 or 3 values"), std::string::npos);
-    EXPECT_NE(err(R"(<spectrum name="x" value="500:1, 400:2"/>)").find("must increase"), std::string::npos);
-    EXPECT_NE(err(R"(<rgb name="intensity" value="1"/><rgb name="intensity" value="2"/>)").find("given twice"),
+    EXPECT_NE(err(R"(<spectrum name="x" value="500:1, 400:2"/>)").find("must increase"),
               std::string::npos);
-    EXPECT_NE(err(R"(<transform name="to_world"><rotate x="1" angle="90"/><scale value="0"/></transform>)").find("singular"),
+    EXPECT_NE(err(R"(<rgb name="intensity" value="1"/><rgb name="intensity" value="2"/>)")
+                  .find("given twice"),
               std::string::npos);
-    EXPECT_NE(err(R"(<transform name="to_world"><lookat origin="0,0,0" target="0,0,0"/></transform>)").find("test.xml:2:"),
-              std::string::npos);
+    EXPECT_NE(
+        err(R"(<transform name="to_world"><rotate x="1" angle="90"/><scale value="0"/></transform>)")
+            .find("singular"),
+        std::string::npos);
+    EXPECT_NE(
+        err(R"(<transform name="to_world"><lookat origin="0,0,0" target="0,0,0"/></transform>)")
+            .find("test.xml:2:"),
+        std::string::npos);
 }
 
 TEST(Parser, DefaultsSubstitutionAndOverrides) {
@@ -134,7 +149,8 @@ TEST(Parser, DefaultsSubstitutionAndOverrides) {
     ParserOptions opts;
     opts.defines["res"] = "20";
     EXPECT_EQ(load_scene_string(xml, opts).sensor->film().width(), 20);
-    std::string msg = parse_error(scene(R"(<emitter type="point"><rgb name="intensity" value="$missing"/></emitter>)"));
+    std::string msg = parse_error(
+        scene(R"(<emitter type="point"><rgb name="intensity" value="$missing"/></emitter>)"));
     EXPECT_NE(msg.find("test.xml:2:23: undefined parameter '$missing'"), std::string::npos) << msg;
 }
 
@@ -145,9 +161,11 @@ TEST(Parser, IdsAndRefs) {
     ASSERT_EQ(objs.shapes.size(), 2u);
     EXPECT_EQ(objs.shapes[0]->bsdf(), objs.shapes[1]->bsdf());
     EXPECT_EQ(objs.shapes[0]->bsdf()->id(), "white");
-    EXPECT_NE(parse_error(scene(R"(<shape type="rectangle"><ref id="nope"/></shape>)")).find("unknown id 'nope'"),
+    EXPECT_NE(parse_error(scene(R"(<shape type="rectangle"><ref id="nope"/></shape>)"))
+                  .find("unknown id 'nope'"),
               std::string::npos);
-    EXPECT_NE(parse_error(scene(R"(<bsdf type="diffuse" id="a"/><bsdf type="diffuse" id="a"/>)")).find("used twice"),
+    EXPECT_NE(parse_error(scene(R"(<bsdf type="diffuse" id="a"/><bsdf type="diffuse" id="a"/>)"))
+                  .find("used twice"),
               std::string::npos);
 }
 
@@ -173,8 +191,10 @@ TEST(Parser, IncludeAndPath) {
                   std::string::npos)
             << e.what();
     }
-    std::string broken = test::write_temp("sub/broken.xml", "<scene version=\"3.0.0\">\n  <foo/>\n</scene>");
-    std::string outer = test::write_temp("outer.xml", "<scene version=\"3.0.0\"><include filename=\"sub/broken.xml\"/></scene>");
+    std::string broken =
+        test::write_temp("sub/broken.xml", "<scene version=\"3.0.0\">\n  <foo/>\n</scene>");
+    std::string outer = test::write_temp(
+        "outer.xml", "<scene version=\"3.0.0\"><include filename=\"sub/broken.xml\"/></scene>");
     try {
         load_scene_file(outer);
         FAIL();
@@ -201,7 +221,8 @@ TEST(Parser, TransformsComposeInFileOrder) {
 }
 
 TEST(Parser, SpectraBecomeRgb) {
-    auto objs = load_scene_string(scene(R"(<emitter type="point"><spectrum name="intensity" value="0.5"/></emitter>
+    auto objs = load_scene_string(
+        scene(R"(<emitter type="point"><spectrum name="intensity" value="0.5"/></emitter>
 <emitter type="point"><spectrum name="intensity" value="360:1, 830:1"/></emitter>
 <emitter type="point"><spectrum name="intensity" value="400:0, 550:0, 600:1, 700:1"/></emitter>)"));
     SurfaceInteraction ref;
@@ -224,16 +245,22 @@ TEST(Parser, SpectraBecomeRgb) {
 TEST(Parser, CommandLineOverrides) {
     ParserOptions opts;
     opts.spp = 3, opts.seed = 9, opts.integrator = "path";
-    auto objs = load_scene_string(scene(R"(<integrator type="nonexistent"><integer name="x" value="1"/></integrator>)"), opts);
+    auto objs = load_scene_string(
+        scene(R"(<integrator type="nonexistent"><integer name="x" value="1"/></integrator>)"),
+        opts);
     EXPECT_EQ(objs.sensor->sampler().sample_count(), 3u);
     EXPECT_EQ(objs.sensor->sampler().seed(), 9u);
     EXPECT_EQ(objs.integrator->plugin_name(), "path");
 }
 
 TEST(Parser, ZeroSamplesIsAnError) {
-    std::string msg = parse_error(scene(R"(<sensor type="perspective"><sampler type="independent"><integer name="sample_count" value="0"/></sampler></sensor>)"));
-    EXPECT_NE(msg.find("test.xml:2:56: independent: sample_count must be at least 1"), std::string::npos) << msg;
+    std::string msg = parse_error(scene(
+        R"(<sensor type="perspective"><sampler type="independent"><integer name="sample_count" value="0"/></sampler></sensor>)"));
+    EXPECT_NE(msg.find("test.xml:2:56: independent: sample_count must be at least 1"),
+              std::string::npos)
+        << msg;
     ParserOptions opts;
     opts.spp = 0;
-    EXPECT_NE(parse_error(scene(""), opts).find("sample_count must be at least 1"), std::string::npos);
+    EXPECT_NE(parse_error(scene(""), opts).find("sample_count must be at least 1"),
+              std::string::npos);
 }

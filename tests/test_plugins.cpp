@@ -14,7 +14,9 @@ TEST(Plugins, OpenedOnlyWhenNamed) {
     auto &reg = PluginRegistry::instance();
     load_scene_string(test::scene_xml(R"(<shape type="rectangle"/>)"));
     auto loaded = reg.loaded();
-    auto has = [&](const char *n) { return std::find(loaded.begin(), loaded.end(), n) != loaded.end(); };
+    auto has = [&](const char *n) {
+        return std::find(loaded.begin(), loaded.end(), n) != loaded.end();
+    };
     EXPECT_TRUE(has("rectangle"));
     EXPECT_TRUE(has("path"));
     EXPECT_FALSE(has("sphere"));
@@ -27,7 +29,9 @@ TEST(Plugins, UnknownNameListsFoldersAndCloseNames) {
         FAIL();
     } catch (const Error &e) {
         std::string msg = e.what();
-        EXPECT_NE(msg.find("unknown plugin 'rectangel'; did you mean 'rectangle'?"), std::string::npos) << msg;
+        EXPECT_NE(msg.find("unknown plugin 'rectangel'; did you mean 'rectangle'?"),
+                  std::string::npos)
+            << msg;
         EXPECT_NE(msg.find("lib/radiant/plugins"), std::string::npos) << msg;
     }
 }
@@ -37,7 +41,8 @@ TEST(Plugins, WrongKind) {
         PluginRegistry::instance().get("diffuse", PluginKind::Emitter);
         FAIL();
     } catch (const Error &e) {
-        EXPECT_STREQ(e.what(), "plugin 'diffuse' is a bsdf plugin and cannot be used as a <emitter>");
+        EXPECT_STREQ(e.what(),
+                     "plugin 'diffuse' is a bsdf plugin and cannot be used as a <emitter>");
     }
 }
 

@@ -27,7 +27,9 @@ struct RefScene {
     std::set<std::string> flags;
 };
 
-void PrintTo(const RefScene &s, std::ostream *os) { *os << s.name; }
+void PrintTo(const RefScene &s, std::ostream *os) {
+    *os << s.name;
+}
 
 std::vector<RefScene> read_list() {
     std::vector<RefScene> list;
@@ -39,8 +41,10 @@ std::vector<RefScene> read_list() {
         RefScene s;
         if (!(words >> s.name >> s.file)) continue;
         for (std::string kv; words >> kv;) {
-            if (kv[0] == '!') s.flags.insert(kv.substr(1));
-            else s.defines[kv.substr(0, kv.find('='))] = kv.substr(kv.find('=') + 1);
+            if (kv[0] == '!')
+                s.flags.insert(kv.substr(1));
+            else
+                s.defines[kv.substr(0, kv.find('='))] = kv.substr(kv.find('=') + 1);
         }
         list.push_back(s);
     }
@@ -119,15 +123,14 @@ TEST_P(Reference, RejectsNextEventEstimationWithoutMis) {
     const RefScene &s = GetParam();
     if (s.flags.count("mis-blind")) GTEST_SKIP() << "marked !mis-blind in list.txt";
     PluginRegistry::instance().set_search_path({RADIANT_TEST_PLUGINS "/broken"});
-    CompareResult r = compare(render(s, {}, "<integrator type=\"path\">",
-                                     "<integrator type=\"path_nomis\">"),
-                              reference(s));
+    CompareResult r =
+        compare(render(s, {}, "<integrator type=\"path\">", "<integrator type=\"path_nomis\">"),
+                reference(s));
     EXPECT_FALSE(r.passed()) << s.name << ": " << r.summary();
 }
 
-INSTANTIATE_TEST_SUITE_P(Scenes, Reference, ::testing::ValuesIn(read_list()),
-                         [](const auto &info) {
-                             std::string n = info.param.name;
-                             std::replace(n.begin(), n.end(), '-', '_');
-                             return n;
-                         });
+INSTANTIATE_TEST_SUITE_P(Scenes, Reference, ::testing::ValuesIn(read_list()), [](const auto &info) {
+    std::string n = info.param.name;
+    std::replace(n.begin(), n.end(), '-', '_');
+    return n;
+});

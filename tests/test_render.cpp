@@ -65,9 +65,9 @@ f 1 2 3
 f 1 1 2
 f 1 2 5
 )");
-    auto objs = load_scene_string(test::scene_xml(
-        R"(<shape type="obj"><string name="filename" value=")" + obj +
-        R"("/><emitter type="area"/></shape>)"));
+    auto objs =
+        load_scene_string(test::scene_xml(R"(<shape type="obj"><string name="filename" value=")" +
+                                          obj + R"("/><emitter type="area"/></shape>)"));
     const Mesh *mesh = objs.shapes.at(0)->as_mesh();
     ASSERT_TRUE(mesh);
     EXPECT_EQ(mesh->triangle_count(), 1u);
@@ -81,8 +81,8 @@ f 1 2 5
 
 TEST(Render, ZeroAreaLightIsAnError) {
     std::string obj = test::write_temp("flat.obj", "v 0 0 0\nv 1 0 0\nv 2 0 0\nf 1 2 3\n");
-    std::string xml = test::scene_xml(R"(<shape type="obj"><string name="filename" value=")" +
-                                      obj + R"("/><emitter type="area"/></shape>)");
+    std::string xml = test::scene_xml(R"(<shape type="obj"><string name="filename" value=")" + obj +
+                                      R"("/><emitter type="area"/></shape>)");
     try {
         Scene scene(load_scene_string(xml, {}, "zero.xml"));
         FAIL() << "expected an error";

@@ -35,9 +35,10 @@ std::string box() {
     <film type="hdrfilm"><integer name="width" value="64"/><integer name="height" value="64"/><rfilter type="box"/></film>
     <sampler type="independent"><integer name="sample_count" value="8"/></sampler>
 </sensor>)";
-    std::string xml = "<scene version=\"3.0.0\">\n<default name=\"s\" value=\"1\"/>\n"
-                      "<integrator type=\"path\"><integer name=\"max_depth\" value=\"5\"/></integrator>" +
-                      body + "\n</scene>";
+    std::string xml =
+        "<scene version=\"3.0.0\">\n<default name=\"s\" value=\"1\"/>\n"
+        "<integrator type=\"path\"><integer name=\"max_depth\" value=\"5\"/></integrator>" +
+        body + "\n</scene>";
     return xml;
 }
 
@@ -72,7 +73,8 @@ TEST(Scale, ErrorBoundOffsetsAreScaleInvariantAndFixedEpsilonIsNot) {
     set_ray_offset(RayOffset::FixedEpsilon, 1e-4f);
     Image fixed_ref = render_scaled(1);
     double worst = 1;
-    for (double s : {1e-3, 1e4}) worst = std::min(worst, fraction_close(render_scaled(s), fixed_ref, 1e-3));
+    for (double s : {1e-3, 1e4})
+        worst = std::min(worst, fraction_close(render_scaled(s), fixed_ref, 1e-3));
     set_ray_offset(RayOffset::ErrorBound);
     EXPECT_LT(worst, 0.999) << "a fixed epsilon should break scale invariance";
 }

@@ -20,7 +20,9 @@ namespace radiant::cli {
 
 static std::atomic<bool> g_interrupted{false};
 
-extern "C" void on_sigint(int) { g_interrupted = true; }
+extern "C" void on_sigint(int) {
+    g_interrupted = true;
+}
 
 int render(const RenderArgs &args) {
     set_quiet(args.quiet);
@@ -42,7 +44,8 @@ int render(const RenderArgs &args) {
                                 fmt::join(views, ", ")));
 
     Film &film = scene.sensor().film();
-    uint64_t total = uint64_t(film.width()) * film.height() * scene.sensor().sampler().sample_count();
+    uint64_t total =
+        uint64_t(film.width()) * film.height() * scene.sensor().sampler().sample_count();
     ProgressBar bar(!args.quiet && isatty(STDERR_FILENO), total);
     RenderOptions opts;
     opts.threads = args.threads;
@@ -69,8 +72,8 @@ int render(const RenderArgs &args) {
     if (stats.invalid_samples > 0)
         warn("{} sample(s) were NaN or infinite and were left out", stats.invalid_samples);
     radiant::info("{}x{}, {} spp, {:.2f} s, {:.3g} samples/s{} -> {}", film.width(), film.height(),
-         stats.spp, stats.seconds, double(stats.samples) / std::max(stats.seconds, 1e-9),
-         stats.cancelled ? " (interrupted)" : "", outputs.front().string());
+                  stats.spp, stats.seconds, double(stats.samples) / std::max(stats.seconds, 1e-9),
+                  stats.cancelled ? " (interrupted)" : "", outputs.front().string());
     return stats.cancelled ? 130 : 0;
 }
 

@@ -28,8 +28,7 @@ int main(int argc, char **argv) {
     app.require_subcommand(1);
     std::vector<std::string> plugin_path;
     bool lenient = false;
-    app.add_option("--plugin-path", plugin_path, "Extra plugin folder, searched first")
-        ->take_all();
+    app.add_option("--plugin-path", plugin_path, "Extra plugin folder, searched first")->take_all();
 
     cli::RenderArgs ra;
     std::vector<std::string> defines;
@@ -59,13 +58,18 @@ int main(int argc, char **argv) {
     add_defines(*info, info_defines);
 
     cli::CompareArgs ca;
-    auto *compare = app.add_subcommand("compare", "Compare a render with a reference, statistically");
-    compare->add_option("test", ca.test, "Render: moment EXR, or mean EXR with --test-var")->required();
-    compare->add_option("ref", ca.ref, "Reference: moment EXR, or mean EXR with --ref-var")->required();
+    auto *compare =
+        app.add_subcommand("compare", "Compare a render with a reference, statistically");
+    compare->add_option("test", ca.test, "Render: moment EXR, or mean EXR with --test-var")
+        ->required();
+    compare->add_option("ref", ca.ref, "Reference: moment EXR, or mean EXR with --ref-var")
+        ->required();
     compare->add_option("--test-var", ca.test_var, "Per-sample variance EXR of the render");
     compare->add_option("--ref-var", ca.ref_var, "Per-sample variance EXR of the reference");
-    compare->add_option("--spp-test", ca.spp_test, "Samples per pixel of the render (default: metadata)");
-    compare->add_option("--spp-ref", ca.spp_ref, "Samples per pixel of the reference (default: metadata)");
+    compare->add_option("--spp-test", ca.spp_test,
+                        "Samples per pixel of the render (default: metadata)");
+    compare->add_option("--spp-ref", ca.spp_ref,
+                        "Samples per pixel of the reference (default: metadata)");
     compare->add_option("-o,--output", ca.out_dir, "Folder for p_values.exr and difference.exr");
 
     CLI11_PARSE(app, argc, argv);

@@ -24,7 +24,9 @@ Error::Error(const std::string &msg, SourceLocation loc, std::string plugin)
 
 static std::atomic<bool> g_quiet{false};
 
-void set_quiet(bool quiet) { g_quiet = quiet; }
+void set_quiet(bool quiet) {
+    g_quiet = quiet;
+}
 
 void log(LogLevel level, const std::string &msg) {
     if (level == LogLevel::Info && g_quiet) return;

@@ -30,8 +30,8 @@ void ImageBlock::put(Point2f pos, Color value) {
         for (int x = x0; x <= x1; ++x) {
             float w = wx[x - x0] * wy[y - y0];
             if (w == 0) continue;
-            float *px = &m_data[(size_t(y - m_oy + m_border) * bw + (x - m_ox + m_border)) *
-                                m_channels];
+            float *px =
+                &m_data[(size_t(y - m_oy + m_border) * bw + (x - m_ox + m_border)) * m_channels];
             px[0] += w * value.r, px[1] += w * value.g, px[2] += w * value.b, px[3] += w;
             if (m_channels == 7)
                 px[4] += w * value.r * value.r, px[5] += w * value.g * value.g,

@@ -22,7 +22,8 @@ namespace OCIO = OCIO_NAMESPACE;
 static OCIO::ConstConfigRcPtr ocio_config() {
     static OCIO::ConstConfigRcPtr config = [] {
         fs::path file;
-        if (const char *env = std::getenv("RADIANT_OCIO_CONFIG")) file = env;
+        if (const char *env = std::getenv("RADIANT_OCIO_CONFIG"))
+            file = env;
         else {
             std::error_code ec;
             fs::path exe = fs::read_symlink("/proc/self/exe", ec);
@@ -52,8 +53,8 @@ static std::vector<uint8_t> to_display(const Image &img, const std::string &view
     auto config = ocio_config();
     auto views = display_views();
     if (std::find(views.begin(), views.end(), view) == views.end())
-        throw Error(fmt::format("unknown view '{}' (the config has: {})", view,
-                                fmt::join(views, ", ")));
+        throw Error(
+            fmt::format("unknown view '{}' (the config has: {})", view, fmt::join(views, ", ")));
     size_t n = size_t(img.width) * img.height, c = img.channels.size();
     std::vector<float> rgb(n * 3);
     for (size_t i = 0; i < n; ++i)
@@ -78,13 +79,13 @@ void write_image(const Image &img, const fs::path &file, const std::string &view
     std::string ext = file.extension().string();
     bool display = ext == ".png" || ext == ".jpg" || ext == ".jpeg";
     if (ext != ".exr" && !display)
-        throw Error(fmt::format("cannot write '{}': the format must be .exr, .png or .jpg",
-                                file.string()));
+        throw Error(
+            fmt::format("cannot write '{}': the format must be .exr, .png or .jpg", file.string()));
     std::vector<uint8_t> ldr;
     if (display) ldr = to_display(img, view);
     // Same folder and extension, so the rename is atomic and OIIO picks the right format.
-    fs::path tmp = file.parent_path() /
-                   fmt::format(".{}.{}.tmp{}", file.stem().string(), getpid(), ext);
+    fs::path tmp =
+        file.parent_path() / fmt::format(".{}.{}.tmp{}", file.stem().string(), getpid(), ext);
     auto out = OIIO::ImageOutput::create(tmp.string());
     if (!out) throw Error(fmt::format("cannot write '{}': {}", file.string(), OIIO::geterror()));
     OIIO::ImageSpec spec = display
@@ -113,7 +114,8 @@ void write_image(const Image &img, const fs::path &file, const std::string &view
 
 Image read_image(const fs::path &file) {
     auto in = OIIO::ImageInput::open(file.string());
-    if (!in) throw Error(fmt::format("cannot read image '{}': {}", file.string(), OIIO::geterror()));
+    if (!in)
+        throw Error(fmt::format("cannot read image '{}': {}", file.string(), OIIO::geterror()));
     const OIIO::ImageSpec &spec = in->spec();
     Image img;
     img.width = spec.width, img.height = spec.height;

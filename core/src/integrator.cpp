@@ -73,11 +73,12 @@ RenderStats SamplingIntegrator::render(const Scene &scene, const RenderOptions &
 
     tbb::task_arena arena(opts.threads > 0 ? opts.threads : tbb::task_arena::automatic);
     arena.execute([&] {
-        tbb::parallel_for(tbb::blocked_range<size_t>(0, tiles, 1),
-                          [&](const tbb::blocked_range<size_t> &r) {
-                              for (size_t t = r.begin(); t != r.end(); ++t) render_tile(t);
-                          },
-                          tbb::simple_partitioner());
+        tbb::parallel_for(
+            tbb::blocked_range<size_t>(0, tiles, 1),
+            [&](const tbb::blocked_range<size_t> &r) {
+                for (size_t t = r.begin(); t != r.end(); ++t) render_tile(t);
+            },
+            tbb::simple_partitioner());
     });
 
     RenderStats stats;

@@ -13,8 +13,7 @@ void Mesh::set_geometry(TriangleMesh mesh, const Transform &to_world, bool flip_
         m_positions[i] = to_world.apply_point(mesh.positions[i]);
     if (!mesh.normals.empty()) {
         if (mesh.normals.size() != mesh.positions.size())
-            fail("mesh has {} normals for {} vertices", mesh.normals.size(),
-                 mesh.positions.size());
+            fail("mesh has {} normals for {} vertices", mesh.normals.size(), mesh.positions.size());
         m_normals.resize(mesh.normals.size());
         for (size_t i = 0; i < mesh.normals.size(); ++i) {
             Normal3f n = to_world.apply_normal(mesh.normals[i]);
@@ -112,7 +111,8 @@ PositionSample Mesh::sample_position(Point2f u) const {
 TriangleMesh Mesh::to_mesh() const {
     TriangleMesh m{m_positions, m_indices, m_normals, m_uvs};
     if (m_flip)
-        for (size_t f = 0; f < m.indices.size(); f += 3) std::swap(m.indices[f + 1], m.indices[f + 2]);
+        for (size_t f = 0; f < m.indices.size(); f += 3)
+            std::swap(m.indices[f + 1], m.indices[f + 2]);
     if (m_flip)
         for (Normal3f &n : m.normals) n = -n;
     return m;

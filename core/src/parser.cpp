@@ -63,8 +63,9 @@ private:
         for (size_t i = 0; i < text.size(); ++i)
             if (text[i] == '\n') f->line_starts.push_back(i + 1);
         pugi::xml_parse_result r = f->doc.load_buffer(text.data(), text.size());
-        if (!r) throw Error(fmt::format("XML syntax error: {}", r.description()),
-                            f->loc(size_t(std::max<ptrdiff_t>(r.offset, 0))));
+        if (!r)
+            throw Error(fmt::format("XML syntax error: {}", r.description()),
+                        f->loc(size_t(std::max<ptrdiff_t>(r.offset, 0))));
         m_files.push_back(std::move(f));
         return *m_files.back();
     }
@@ -204,8 +205,7 @@ private:
     }
 
     Color parse_spectrum(const File &f, pugi::xml_node n) {
-        if (n.attribute("filename"))
-            throw Error("spectrum files are not supported yet", f.loc(n));
+        if (n.attribute("filename")) throw Error("spectrum files are not supported yet", f.loc(n));
         std::string s = attr(f, n, "value");
         if (s.find(':') == std::string::npos) {
             auto v = numbers(f, n, s);
@@ -219,7 +219,8 @@ private:
             size_t colon = item.find(':');
             if (colon == std::string::npos)
                 throw Error(fmt::format("'{}' is not wavelength:value", item), f.loc(n));
-            auto a = numbers(f, n, item.substr(0, colon)), b = numbers(f, n, item.substr(colon + 1));
+            auto a = numbers(f, n, item.substr(0, colon)),
+                 b = numbers(f, n, item.substr(colon + 1));
             if (a.size() != 1 || b.size() != 1)
                 throw Error(fmt::format("'{}' is not wavelength:value", item), f.loc(n));
             if (!wl.empty() && a[0] <= wl.back())
@@ -296,8 +297,8 @@ private:
     ObjectPtr parse_object(const File &f, pugi::xml_node n, PluginKind kind) {
         check_attributes(f, n, {"type", "id", "name"});
         std::string type = attr(f, n, "type"), id = attr(f, n, "id", false);
-        bool replace = kind == PluginKind::Integrator && !m_opts.integrator.empty() &&
-                       m_integrator_depth == 0;
+        bool replace =
+            kind == PluginKind::Integrator && !m_opts.integrator.empty() && m_integrator_depth == 0;
         if (replace) type = m_opts.integrator;
         Properties props(type, f.loc(n));
         if (!replace) {
@@ -308,14 +309,14 @@ private:
         ObjectPtr obj = PluginRegistry::instance().create(type, kind, props, id);
         if (kind == PluginKind::Shape) {
             auto shape = std::static_pointer_cast<Shape>(obj);
-            if (!shape->bsdf()) shape->set_bsdf(default_bsdf(f.loc(n), shape->emitter() != nullptr));
+            if (!shape->bsdf())
+                shape->set_bsdf(default_bsdf(f.loc(n), shape->emitter() != nullptr));
             if (shape->emitter() && !(shape->surface_area() > 0))
                 throw Error("this shape carries an emitter but has zero surface area", f.loc(n),
                             type);
         }
         if (!id.empty()) {
-            if (m_ids.count(id))
-                throw Error(fmt::format("id '{}' is used twice", id), f.loc(n));
+            if (m_ids.count(id)) throw Error(fmt::format("id '{}' is used twice", id), f.loc(n));
             m_ids[id] = obj;
         }
         return obj;
@@ -359,8 +360,9 @@ private:
                 check_attributes(f, c, {"filename"});
                 fs::path file = resolve(attr(f, c, "filename"));
                 std::ifstream in(file, std::ios::binary);
-                if (!in) throw Error(fmt::format("cannot read included file '{}'", file.string()),
-                                     f.loc(c));
+                if (!in)
+                    throw Error(fmt::format("cannot read included file '{}'", file.string()),
+                                f.loc(c));
                 std::string text((std::istreambuf_iterator<char>(in)), {});
                 File &inc = load(text, file.string(), file.parent_path());
                 pugi::xml_node r = inc.doc.document_element();
@@ -382,25 +384,28 @@ private:
             m_scene.integrator = std::static_pointer_cast<Integrator>(obj);
             break;
         case PluginKind::Sensor:
-            if (m_scene.sensor) throw Error("more than one <sensor> is not supported yet", f.loc(n));
+            if (m_scene.sensor)
+                throw Error("more than one <sensor> is not supported yet", f.loc(n));
             m_scene.sensor = std::static_pointer_cast<Sensor>(obj);
             break;
-        case PluginKind::Shape: m_scene.shapes.push_back(std::static_pointer_cast<Shape>(obj)); break;
+        case PluginKind::Shape:
+            m_scene.shapes.push_back(std::static_pointer_cast<Shape>(obj));
+            break;
         case PluginKind::Emitter: {
             auto em = std::static_pointer_cast<Emitter>(obj);
             if (em->flags() & EmitterSurface)
-                throw Error(fmt::format("emitter '{}' must be nested in a <shape>",
-                                        em->plugin_name()),
-                            f.loc(n));
+                throw Error(
+                    fmt::format("emitter '{}' must be nested in a <shape>", em->plugin_name()),
+                    f.loc(n));
             m_scene.emitters.push_back(em);
             break;
         }
         case PluginKind::BSDF:
         case PluginKind::Texture:
             if (obj->id().empty())
-                throw Error(fmt::format("a top-level <{}> needs an id to be referenced",
-                                        kind_tag(kind)),
-                            f.loc(n));
+                throw Error(
+                    fmt::format("a top-level <{}> needs an id to be referenced", kind_tag(kind)),
+                    f.loc(n));
             break;
         default:
             throw Error(fmt::format("a <{}> cannot appear at the top of a scene", kind_tag(kind)),

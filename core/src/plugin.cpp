@@ -18,7 +18,9 @@ PluginRegistry &PluginRegistry::instance() {
     return registry;
 }
 
-PluginRegistry::PluginRegistry() { set_search_path({}); }
+PluginRegistry::PluginRegistry() {
+    set_search_path({});
+}
 
 void PluginRegistry::set_search_path(const std::vector<fs::path> &extra) {
     std::lock_guard lock(m_mutex);
@@ -117,8 +119,8 @@ const PluginInfo &PluginRegistry::get(const std::string &name, PluginKind kind) 
     return *info;
 }
 
-ObjectPtr PluginRegistry::create(const std::string &name, PluginKind kind,
-                                 const Properties &props, const std::string &id) {
+ObjectPtr PluginRegistry::create(const std::string &name, PluginKind kind, const Properties &props,
+                                 const std::string &id) {
     const PluginInfo *info;
     try {
         info = &get(name, kind);

@@ -7,15 +7,24 @@ namespace radiant {
 
 const char *type_name(PropertyType t) {
     switch (t) {
-    case PropertyType::Bool: return "boolean";
-    case PropertyType::Integer: return "integer";
-    case PropertyType::Float: return "float";
-    case PropertyType::String: return "string";
-    case PropertyType::Point: return "point";
-    case PropertyType::Vector: return "vector";
-    case PropertyType::Color: return "rgb";
-    case PropertyType::Transform: return "transform";
-    case PropertyType::Object: return "object";
+    case PropertyType::Bool:
+        return "boolean";
+    case PropertyType::Integer:
+        return "integer";
+    case PropertyType::Float:
+        return "float";
+    case PropertyType::String:
+        return "string";
+    case PropertyType::Point:
+        return "point";
+    case PropertyType::Vector:
+        return "vector";
+    case PropertyType::Color:
+        return "rgb";
+    case PropertyType::Transform:
+        return "transform";
+    case PropertyType::Object:
+        return "object";
     }
     return "?";
 }
@@ -27,9 +36,9 @@ Error Properties::error(const std::string &name, const std::string &msg) const {
 
 void Properties::set(Property p) {
     if (const Property *old = find(p.name))
-        throw Error(fmt::format("parameter '{}' is given twice (first at {})", p.name,
-                                old->loc.str()),
-                    p.loc, m_plugin);
+        throw Error(
+            fmt::format("parameter '{}' is given twice (first at {})", p.name, old->loc.str()),
+            p.loc, m_plugin);
     m_entries.push_back(std::move(p));
 }
 
@@ -48,17 +57,17 @@ const Property &Properties::require(const std::string &name, PropertyType t) con
     const Property *p = find(name);
     if (!p) throw Error(fmt::format("missing required parameter '{}'", name), m_loc, m_plugin);
     if (p->type != t)
-        throw Error(fmt::format("parameter '{}' has type {}, expected {}", name,
-                                type_name(p->type), type_name(t)),
+        throw Error(fmt::format("parameter '{}' has type {}, expected {}", name, type_name(p->type),
+                                type_name(t)),
                     p->loc, m_plugin);
     p->used = true;
     return *p;
 }
 
-#define RADIANT_GETTER(Ret, method, PType, Stored)                                             \
-    Ret Properties::method(const std::string &name, std::optional<Ret> def) const {            \
-        if (!has(name) && def) return *def;                                                    \
-        return Ret(std::get<Stored>(require(name, PType).value));                              \
+#define RADIANT_GETTER(Ret, method, PType, Stored)                                                 \
+    Ret Properties::method(const std::string &name, std::optional<Ret> def) const {                \
+        if (!has(name) && def) return *def;                                                        \
+        return Ret(std::get<Stored>(require(name, PType).value));                                  \
     }
 RADIANT_GETTER(bool, get_bool, PropertyType::Bool, bool)
 RADIANT_GETTER(int64_t, get_int, PropertyType::Integer, int64_t)
@@ -127,8 +136,8 @@ void Properties::check_unused(bool lenient,
     for (const Property &p : m_entries) {
         if (p.used) continue;
         std::string msg;
-        bool is_unsupported = std::find(m_unsupported.begin(), m_unsupported.end(), p.name) !=
-                              m_unsupported.end();
+        bool is_unsupported =
+            std::find(m_unsupported.begin(), m_unsupported.end(), p.name) != m_unsupported.end();
         if (is_unsupported)
             msg = fmt::format("parameter '{}' is not supported yet", p.name);
         else if (p.type == PropertyType::Object)

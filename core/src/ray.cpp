@@ -22,14 +22,20 @@ Point3f offset_ray_origin(Point3f p, Vector3f p_error, Normal3f n, Vector3f w) {
     // Round away from p so that the offset survives the addition's rounding, and move at least
     // one ulp even when the bound is zero (a point exactly on an axis plane).
     for (int i = 0; i < 3; ++i) {
-        if (side[i] > 0) po[i] = std::nextafter(po[i], Inf);
-        else if (side[i] < 0) po[i] = std::nextafter(po[i], -Inf);
+        if (side[i] > 0)
+            po[i] = std::nextafter(po[i], Inf);
+        else if (side[i] < 0)
+            po[i] = std::nextafter(po[i], -Inf);
     }
     return po;
 }
 
-const BSDF *SurfaceInteraction::bsdf() const { return shape ? shape->bsdf() : nullptr; }
-const Emitter *SurfaceInteraction::emitter() const { return shape ? shape->emitter() : nullptr; }
+const BSDF *SurfaceInteraction::bsdf() const {
+    return shape ? shape->bsdf() : nullptr;
+}
+const Emitter *SurfaceInteraction::emitter() const {
+    return shape ? shape->emitter() : nullptr;
+}
 
 Ray SurfaceInteraction::spawn_ray(Vector3f d) const {
     return Ray(offset_ray_origin(p, p_error, n, d), d);

@@ -70,9 +70,9 @@ Scene::Scene(SceneObjects objects) : m_obj(std::move(objects)), m_embree(new Emb
             }
             geom = rtcNewGeometry(e.device, RTC_GEOMETRY_TYPE_TRIANGLE);
             // Copies: Embree reads vertices with 16-byte loads past the last element.
-            auto *v = static_cast<float *>(rtcSetNewGeometryBuffer(
-                geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, sizeof(Point3f),
-                mesh->positions().size()));
+            auto *v = static_cast<float *>(
+                rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
+                                        sizeof(Point3f), mesh->positions().size()));
             std::memcpy(v, mesh->positions().data(), mesh->positions().size() * sizeof(Point3f));
             auto *i = static_cast<uint32_t *>(
                 rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
@@ -116,7 +116,8 @@ Scene::Scene(SceneObjects objects) : m_obj(std::move(objects)), m_embree(new Emb
         total += power.back();
     }
     for (float &p : power)
-        p = float(0.5 / double(power.size()) + (total > 0 ? 0.5 * p / total : 0.5 / double(power.size())));
+        p = float(0.5 / double(power.size()) +
+                  (total > 0 ? 0.5 * p / total : 0.5 / double(power.size())));
     m_emitter_distr = DiscreteDistribution(power);
     for (size_t i = 0; i < m_obj.emitters.size(); ++i)
         e.emitter_pmf[m_obj.emitters[i].get()] = m_emitter_distr.pmf(uint32_t(i));
@@ -128,8 +129,8 @@ SurfaceInteraction Scene::ray_intersect(const Ray &ray) const {
     RTCIntersectContext ctx;
     rtcInitIntersectContext(&ctx);
     RTCRayHit rh{};
-    rh.ray = {ray.o.x, ray.o.y, ray.o.z, ray.tmin, ray.d.x, ray.d.y, ray.d.z, 0,
-              ray.tmax, ~0u, 0, 0};
+    rh.ray = {ray.o.x, ray.o.y, ray.o.z,  ray.tmin, ray.d.x, ray.d.y,
+              ray.d.z, 0,       ray.tmax, ~0u,      0,       0};
     rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
     rtcIntersect1(m_embree->scene, &ctx, &rh);
     if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return {};
@@ -141,8 +142,8 @@ SurfaceInteraction Scene::ray_intersect(const Ray &ray) const {
 bool Scene::ray_test(const Ray &ray) const {
     RTCIntersectContext ctx;
     rtcInitIntersectContext(&ctx);
-    RTCRay r{ray.o.x, ray.o.y, ray.o.z, ray.tmin, ray.d.x, ray.d.y, ray.d.z, 0,
-             ray.tmax, ~0u, 0, 0};
+    RTCRay r{ray.o.x, ray.o.y, ray.o.z,  ray.tmin, ray.d.x, ray.d.y,
+             ray.d.z, 0,       ray.tmax, ~0u,      0,       0};
     rtcOccluded1(m_embree->scene, &ctx, &r);
     return r.tfar < 0;
 }
@@ -158,9 +159,9 @@ float Scene::pdf_emitter(const Emitter *e) const {
     return it == m_embree->emitter_pmf.end() ? 0.f : it->second;
 }
 
-std::pair<DirectionSample, Color>
-Scene::sample_emitter_direction(const SurfaceInteraction &ref, Point2f u,
-                                bool test_visibility) const {
+std::pair<DirectionSample, Color> Scene::sample_emitter_direction(const SurfaceInteraction &ref,
+                                                                  Point2f u,
+                                                                  bool test_visibility) const {
     auto [em, pmf] = sample_emitter(u.x);
     if (!em) return {{}, {}};
     auto [ds, weight] = em->sample_direction(ref, u);

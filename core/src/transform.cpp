@@ -61,8 +61,8 @@ Transform Transform::scale(Vector3f s) {
 }
 
 Transform Transform::rotate(Vector3f axis, float angle_deg) {
-    double len = std::sqrt(double(axis.x) * axis.x + double(axis.y) * axis.y +
-                           double(axis.z) * axis.z);
+    double len =
+        std::sqrt(double(axis.x) * axis.x + double(axis.y) * axis.y + double(axis.z) * axis.z);
     if (len == 0) throw Error("rotation axis has zero length");
     double x = axis.x / len, y = axis.y / len, z = axis.z / len;
     double th = angle_deg * (M_PI / 180.0), s = std::sin(th), c = std::cos(th), t = 1 - c;

@@ -6,8 +6,10 @@ Point2f square_to_uniform_disk_concentric(Point2f u) {
     float x = 2 * u.x - 1, y = 2 * u.y - 1;
     if (x == 0 && y == 0) return {0, 0};
     float r, phi;
-    if (std::abs(x) > std::abs(y)) r = x, phi = (Pi / 4) * (y / x);
-    else r = y, phi = Pi / 2 - (Pi / 4) * (x / y);
+    if (std::abs(x) > std::abs(y))
+        r = x, phi = (Pi / 4) * (y / x);
+    else
+        r = y, phi = Pi / 2 - (Pi / 4) * (x / y);
     return {r * std::cos(phi), r * std::sin(phi)};
 }
 

@@ -49,7 +49,9 @@ public:
         return {origin.spawn_ray(d), w};
     }
 
-    float power() const override { return Pi * m_shape->surface_area() * m_radiance->mean().mean(); }
+    float power() const override {
+        return Pi * m_shape->surface_area() * m_radiance->mean().mean();
+    }
 
 private:
     std::shared_ptr<Texture> m_radiance;

@@ -43,8 +43,7 @@ public:
         Vector3f d = -warp::square_to_uniform_sphere(u1);
         Frame frame(d);
         Point2f disk = warp::square_to_uniform_disk_concentric(u2);
-        Point3f o = m_center - d * m_radius +
-                    (frame.s * disk.x + frame.t * disk.y) * m_radius;
+        Point3f o = m_center - d * m_radius + (frame.s * disk.x + frame.t * disk.y) * m_radius;
         return {Ray(o, d), m_radiance * (4 * Pi * Pi * m_radius * m_radius)};
     }
 

@@ -50,8 +50,8 @@ public:
     std::pair<Ray, Color> sample_ray(Point2f u1, Point2f) const override {
         Frame frame(m_direction);
         Point2f disk = warp::square_to_uniform_disk_concentric(u1);
-        Point3f o = m_center - m_direction * m_radius +
-                    (frame.s * disk.x + frame.t * disk.y) * m_radius;
+        Point3f o =
+            m_center - m_direction * m_radius + (frame.s * disk.x + frame.t * disk.y) * m_radius;
         return {Ray(o, m_direction), m_irradiance * (Pi * m_radius * m_radius)};
     }
 

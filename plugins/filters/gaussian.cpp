@@ -17,9 +17,7 @@ public:
         m_alpha = -1.f / (2 * stddev * stddev);
         m_bias = std::exp(m_alpha * m_radius * m_radius);
     }
-    float eval(float x) const override {
-        return std::max(0.f, std::exp(m_alpha * x * x) - m_bias);
-    }
+    float eval(float x) const override { return std::max(0.f, std::exp(m_alpha * x * x) - m_bias); }
 
 private:
     float m_alpha, m_bias;

@@ -35,10 +35,14 @@ public:
         }
         if (!(fov > 0 && fov < 180)) throw props.error("fov", "fov must be in (0, 180) degrees");
         float t = std::tan(radians(fov) / 2);
-        if (axis == "smaller") axis = w <= h ? "x" : "y";
-        else if (axis == "larger") axis = w >= h ? "x" : "y";
-        if (axis == "x") m_tan_x = t, m_tan_y = t * h / w;
-        else if (axis == "y") m_tan_y = t, m_tan_x = t * w / h;
+        if (axis == "smaller")
+            axis = w <= h ? "x" : "y";
+        else if (axis == "larger")
+            axis = w >= h ? "x" : "y";
+        if (axis == "x")
+            m_tan_x = t, m_tan_y = t * h / w;
+        else if (axis == "y")
+            m_tan_y = t, m_tan_x = t * w / h;
         else if (axis == "diagonal") {
             float d = std::sqrt(w * w + h * h);
             m_tan_x = t * w / d, m_tan_y = t * h / d;

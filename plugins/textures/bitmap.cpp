@@ -27,8 +27,9 @@ public:
         m_wrap = wrap == "repeat" ? Wrap::Repeat : wrap == "mirror" ? Wrap::Mirror : Wrap::Clamp;
 
         auto in = OIIO::ImageInput::open(file);
-        if (!in) throw props.error("filename", fmt::format("cannot read '{}': {}", file,
-                                                           OIIO::geterror()));
+        if (!in)
+            throw props.error("filename",
+                              fmt::format("cannot read '{}': {}", file, OIIO::geterror()));
         const OIIO::ImageSpec &spec = in->spec();
         m_w = spec.width, m_h = spec.height;
         int nc = spec.nchannels;
@@ -70,8 +71,10 @@ private:
 
     int wrap(int i, int n) const {
         switch (m_wrap) {
-        case Wrap::Repeat: return ((i % n) + n) % n;
-        case Wrap::Clamp: return std::clamp(i, 0, n - 1);
+        case Wrap::Repeat:
+            return ((i % n) + n) % n;
+        case Wrap::Clamp:
+            return std::clamp(i, 0, n - 1);
         case Wrap::Mirror: {
             int p = ((i % (2 * n)) + 2 * n) % (2 * n);
             return p < n ? p : 2 * n - 1 - p;

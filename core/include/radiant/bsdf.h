@@ -48,15 +48,12 @@ public:
     PluginKind kind() const override { return Kind; }
 
     /// Samples an outgoing direction; returns it with f*|cos|/pdf, or a zero weight on failure.
-    virtual std::pair<BSDFSample, Color> sample(const BSDFContext &ctx,
-                                                const SurfaceInteraction &si, float u1,
-                                                Point2f u2) const = 0;
+    virtual std::pair<BSDFSample, Color>
+    sample(const BSDFContext &ctx, const SurfaceInteraction &si, float u1, Point2f u2) const = 0;
     /// f(wi, wo) * |cos(theta_o)|; zero for delta lobes.
-    virtual Color eval(const BSDFContext &ctx, const SurfaceInteraction &si,
-                       Vector3f wo) const = 0;
+    virtual Color eval(const BSDFContext &ctx, const SurfaceInteraction &si, Vector3f wo) const = 0;
     /// Solid-angle density of `sample` producing `wo`; zero for delta lobes.
-    virtual float pdf(const BSDFContext &ctx, const SurfaceInteraction &si,
-                      Vector3f wo) const = 0;
+    virtual float pdf(const BSDFContext &ctx, const SurfaceInteraction &si, Vector3f wo) const = 0;
     /// Union of the lobes this BSDF has.
     uint32_t flags() const { return m_flags; }
 

@@ -31,7 +31,9 @@ struct RGB {
     /// Rec.709 luminance.
     float luminance() const { return 0.212671f * r + 0.715160f * g + 0.072169f * b; }
 };
-constexpr RGB operator*(float s, RGB c) { return c * s; }
+constexpr RGB operator*(float s, RGB c) {
+    return c * s;
+}
 
 using Color = RGB;
 

@@ -20,8 +20,7 @@ struct Estimate {
 
 /// Builds an Estimate from a moment EXR (R,G,B,m2.R,m2.G,m2.B) or from a mean image and a
 /// per-sample variance image, with `spp` samples per pixel.
-Estimate make_estimate(const Image &mean_or_moment, const Image *per_sample_variance,
-                       uint32_t spp);
+Estimate make_estimate(const Image &mean_or_moment, const Image *per_sample_variance, uint32_t spp);
 /// Reads a moment or mean EXR (and optional variance EXR); spp 0 takes the count from the
 /// file's metadata (radiant:spp or mitsuba:spp).
 Estimate read_estimate(const std::string &file, const std::string &variance_file, uint32_t spp);

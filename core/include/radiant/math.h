@@ -41,33 +41,59 @@ struct Vector3f {
 using Point3f = Vector3f;
 using Normal3f = Vector3f;
 
-constexpr Vector3f operator*(float s, Vector3f v) { return v * s; }
-constexpr float dot(Vector3f a, Vector3f b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
-inline float absdot(Vector3f a, Vector3f b) { return std::abs(dot(a, b)); }
+constexpr Vector3f operator*(float s, Vector3f v) {
+    return v * s;
+}
+constexpr float dot(Vector3f a, Vector3f b) {
+    return a.x * b.x + a.y * b.y + a.z * b.z;
+}
+inline float absdot(Vector3f a, Vector3f b) {
+    return std::abs(dot(a, b));
+}
 constexpr Vector3f cross(Vector3f a, Vector3f b) {
     return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
 }
-inline float squared_norm(Vector3f v) { return dot(v, v); }
-inline float norm(Vector3f v) { return std::sqrt(dot(v, v)); }
-inline Vector3f normalize(Vector3f v) { return v / norm(v); }
-inline Vector3f abs(Vector3f v) { return {std::abs(v.x), std::abs(v.y), std::abs(v.z)}; }
+inline float squared_norm(Vector3f v) {
+    return dot(v, v);
+}
+inline float norm(Vector3f v) {
+    return std::sqrt(dot(v, v));
+}
+inline Vector3f normalize(Vector3f v) {
+    return v / norm(v);
+}
+inline Vector3f abs(Vector3f v) {
+    return {std::abs(v.x), std::abs(v.y), std::abs(v.z)};
+}
 inline Vector3f min(Vector3f a, Vector3f b) {
     return {std::min(a.x, b.x), std::min(a.y, b.y), std::min(a.z, b.z)};
 }
 inline Vector3f max(Vector3f a, Vector3f b) {
     return {std::max(a.x, b.x), std::max(a.y, b.y), std::max(a.z, b.z)};
 }
-inline float max_component(Vector3f v) { return std::max(v.x, std::max(v.y, v.z)); }
+inline float max_component(Vector3f v) {
+    return std::max(v.x, std::max(v.y, v.z));
+}
 inline bool all_finite(Vector3f v) {
     return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
 }
 /// Flips `v` into the hemisphere of `n`.
-inline Vector3f face_forward(Vector3f v, Vector3f n) { return dot(v, n) < 0 ? -v : v; }
+inline Vector3f face_forward(Vector3f v, Vector3f n) {
+    return dot(v, n) < 0 ? -v : v;
+}
 
-inline float safe_sqrt(float v) { return std::sqrt(std::max(v, 0.f)); }
-inline float lerp(float t, float a, float b) { return (1 - t) * a + t * b; }
-inline float radians(float deg) { return deg * (Pi / 180.f); }
-inline float degrees(float rad) { return rad * (180.f / Pi); }
+inline float safe_sqrt(float v) {
+    return std::sqrt(std::max(v, 0.f));
+}
+inline float lerp(float t, float a, float b) {
+    return (1 - t) * a + t * b;
+}
+inline float radians(float deg) {
+    return deg * (Pi / 180.f);
+}
+inline float degrees(float rad) {
+    return rad * (180.f / Pi);
+}
 
 /// Bound on the relative rounding error of n floating-point operations (pbrt's gamma(n)).
 constexpr float gamma_bound(int n) {

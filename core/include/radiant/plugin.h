@@ -70,13 +70,13 @@ private:
 #endif
 
 /// Registers `Class` as the one plugin of this library; its name comes from the CMake target.
-#define RADIANT_EXPORT_PLUGIN(Class, Description)                                                \
-    extern "C" __attribute__((visibility("default"))) const radiant::PluginInfo *                \
-    radiant_plugin_info() {                                                                     \
-        static const radiant::PluginInfo info{                                                  \
-            radiant::PluginAbiVersion, Class::Kind, RADIANT_PLUGIN_NAME, Description,           \
-            [](const radiant::Properties &p) -> radiant::ObjectPtr {                            \
-                return std::make_shared<Class>(p);                                              \
-            }};                                                                                 \
-        return &info;                                                                           \
+#define RADIANT_EXPORT_PLUGIN(Class, Description)                                                  \
+    extern "C" __attribute__((visibility("default"))) const radiant::PluginInfo *                  \
+    radiant_plugin_info() {                                                                        \
+        static const radiant::PluginInfo info{                                                     \
+            radiant::PluginAbiVersion, Class::Kind, RADIANT_PLUGIN_NAME, Description,              \
+            [](const radiant::Properties &p) -> radiant::ObjectPtr {                               \
+                return std::make_shared<Class>(p);                                                 \
+            }};                                                                                    \
+        return &info;                                                                              \
     }

@@ -2,10 +2,10 @@
 // emitter-sampling table.
 #pragma once
 
+#include "radiant/discrete.h"
 #include "radiant/emitter.h"
 #include "radiant/integrator.h"
 #include "radiant/interaction.h"
-#include "radiant/discrete.h"
 #include "radiant/sensor.h"
 #include "radiant/shape.h"
 
@@ -40,9 +40,8 @@ public:
     float pdf_emitter(const Emitter *e) const;
     /// Picks an emitter and a point on it; returns the sample (pdf includes the pick) and
     /// radiance/pdf, zero when occluded and `test_visibility` is set.
-    std::pair<DirectionSample, Color> sample_emitter_direction(const SurfaceInteraction &ref,
-                                                               Point2f u,
-                                                               bool test_visibility) const;
+    std::pair<DirectionSample, Color>
+    sample_emitter_direction(const SurfaceInteraction &ref, Point2f u, bool test_visibility) const;
     /// Solid-angle density of `sample_emitter_direction` for a point found by a ray.
     float pdf_emitter_direction(const SurfaceInteraction &ref, const DirectionSample &ds,
                                 const Emitter *e) const;
