@@ -34,6 +34,11 @@ add_subdirectory(materials)
 add_subdirectory(integrators)
 add_subdirectory(plugins)
 
+option(RADIANT_BENCHMARKS "Build the benchmark program (Google Benchmark)" ON)
+if(RADIANT_BENCHMARKS)
+  add_subdirectory(benchmarks)
+endif()
+
 option(RADIANT_TESTS "Build the test suite" ON)
 if(RADIANT_TESTS)
   enable_testing()

@@ -1,4 +1,5 @@
-add_executable(radiant main.cpp commands.cpp progress.cpp)
+add_executable(radiant main.cpp commands.cpp converge.cpp progress.cpp)
+target_compile_definitions(radiant PRIVATE RADIANT_TOOLS_DIR="${PROJECT_SOURCE_DIR}/tools")
 target_link_libraries(radiant PRIVATE radiant::core CLI11::CLI11)
 set_target_properties(radiant PROPERTIES BUILD_RPATH "${CMAKE_BINARY_DIR}/lib"
                                          INSTALL_RPATH "$ORIGIN/../lib")

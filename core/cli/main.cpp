@@ -1,5 +1,6 @@
 // radiant command line: render, plugins, info.
 #include "commands.h"
+#include "converge.h"
 #include "radiant/logging.h"
 #include "radiant/plugin.h"
 
@@ -72,6 +73,22 @@ int main(int argc, char **argv) {
                         "Samples per pixel of the reference (default: metadata)");
     compare->add_option("-o,--output", ca.out_dir, "Folder for p_values.exr and difference.exr");
 
+    cli::ConvergeArgs cv;
+    std::vector<std::string> cv_defines;
+    std::string cv_integrators;
+    auto *converge = app.add_subcommand("converge", "Error against time at doubling sample counts");
+    converge->add_option("scene", cv.scene, "Mitsuba 3 XML scene")->required();
+    converge->add_option("--ref", cv.ref, "Reference mean EXR (or moment EXR)")->required();
+    converge->add_option("--ref-var", cv.ref_var, "Reference per-sample variance EXR");
+    converge->add_option("--integrators", cv_integrators, "Comma-separated integrator plugins (default: the scene's)");
+    converge->add_option("--budget", cv.budget, "Seconds of rendering per integrator (default 60)");
+    converge->add_option("--max-spp", cv.max_spp, "Largest sample count (default 65536)");
+    converge->add_option("--threads", cv.threads, "Worker threads (default: all cores)");
+    converge->add_flag("--mitsuba", cv.mitsuba, "Also time Mitsuba 3 (tools venv) at the same counts");
+    converge->add_option("-o,--output", cv.out_dir, "Folder for the CSVs and converge.png");
+    converge->add_option("--plugin-path", plugin_path)->take_all();
+    add_defines(*converge, cv_defines);
+
     CLI11_PARSE(app, argc, argv);
     try {
         std::vector<std::filesystem::path> paths(plugin_path.begin(), plugin_path.end());
@@ -84,6 +101,16 @@ int main(int argc, char **argv) {
         }
         if (plugins->parsed()) return cli::plugins();
         if (compare->parsed()) return cli::compare(ca);
+        if (converge->parsed()) {
+            cv.parser = parse_defines(cv_defines, {});
+            for (size_t start = 0; start < cv_integrators.size();) {
+                size_t end = cv_integrators.find(',', start);
+                if (end == std::string::npos) end = cv_integrators.size();
+                if (end > start) cv.integrators.push_back(cv_integrators.substr(start, end - start));
+                start = end + 1;
+            }
+            return cli::converge(cv);
+        }
         return cli::info(info_scene, parse_defines(info_defines, {}));
     } catch (const Error &e) {
         std::fprintf(stderr, "radiant: error: %s\n", e.what());

@@ -6,6 +6,7 @@
 #include "radiant/sampler.h"
 #include "radiant/scene.h"
 
+#include <cmath>
 #include <limits>
 
 namespace radiant {
@@ -98,9 +99,13 @@ public:
     }
 
 private:
+    /// Power heuristic a^2 / (a^2 + b^2), from the ratio so that huge pdfs (a sample towards
+    /// the emitter's own plane) cannot overflow into inf / inf.
     static float mis(float a, float b) {
-        a *= a, b *= b;
-        return a + b > 0 ? a / (a + b) : 0;
+        if (!(a > 0)) return 0;
+        if (!std::isfinite(a)) return std::isfinite(b) ? 1.f : 0.5f;
+        float r = b / a;
+        return 1 / (1 + r * r);
     }
 
     uint32_t m_max_depth, m_rr_depth;

@@ -1,0 +1,95 @@
+#include "converge.h"
+#include "radiant/compare.h"
+#include "radiant/logging.h"
+#include "radiant/scene.h"
+
+#include <fmt/ranges.h>
+
+#include <cstdlib>
+#include <fstream>
+
+namespace fs = std::filesystem;
+
+namespace radiant::cli {
+
+namespace {
+
+/// relMSE with the reference's own variance subtracted from each squared error, so that a
+/// noisy reference does not read as error of the render.
+double corrected_relmse(const Image &x, const Estimate &ref) {
+    double sum = 0;
+    for (size_t i = 0; i < ref.mean.data.size(); ++i) {
+        double r = ref.mean.data[i], d = double(x.data[i]) - r;
+        sum += (d * d - ref.variance_of_mean[i]) / ((r + 0.01) * (r + 0.01));
+    }
+    return sum / double(ref.mean.data.size());
+}
+
+int run_python(const std::string &args) {
+    const char *py = std::getenv("RADIANT_PYTHON");
+    std::string python = py ? py : (fs::path(RADIANT_TOOLS_DIR).parent_path() / ".venv/bin/python").string();
+    std::string cmd = python + " " + args;
+    return std::system(cmd.c_str());
+}
+
+} // namespace
+
+int converge(const ConvergeArgs &args) {
+    set_quiet(true);
+    Estimate ref = read_estimate(args.ref.string(), args.ref_var.string(), 0);
+    if (ref.variance_of_mean.empty()) throw Error("the reference needs a variance (--ref-var)");
+    fs::create_directories(args.out_dir);
+    fs::path csv = args.out_dir / "radiant.csv";
+    std::ofstream out(csv);
+    out << "renderer,integrator,spp,seconds,relmse\n";
+    std::vector<std::string> integrators = args.integrators;
+    if (integrators.empty()) integrators.push_back("");
+    std::vector<uint32_t> spps;
+    for (size_t k = 0; k < integrators.size(); ++k) {
+        ParserOptions opts = args.parser;
+        opts.integrator = integrators[k];
+        Scene scene(load_scene_file(args.scene, opts));
+        std::string name = scene.integrator().plugin_name();
+        double total = 0;
+        for (uint32_t spp = 1, step = 0; total < args.budget && spp <= args.max_spp; spp *= 2, ++step) {
+            Sampler &sampler = scene.sensor().sampler();
+            sampler.set_sample_count(spp);
+            sampler.set_seed(1000 * k + step + 1);
+            RenderOptions ro;
+            ro.threads = args.threads;
+            scene.integrator().preprocess(scene);
+            RenderStats stats = scene.integrator().render(scene, ro);
+            Image img = scene.sensor().film().develop();
+            if (img.width != ref.mean.width || img.height != ref.mean.height)
+                throw Error(fmt::format("the render is {}x{} but the reference {}x{}", img.width,
+                                        img.height, ref.mean.width, ref.mean.height));
+            double err = corrected_relmse(img, ref);
+            out << fmt::format("radiant,{},{},{:.4f},{:.6g}\n", name, spp, stats.seconds, err);
+            std::printf("radiant %-10s %6u spp %8.3f s  relMSE %.4g\n", name.c_str(), spp,
+                        stats.seconds, err);
+            std::fflush(stdout);
+            total += stats.seconds;
+            if (k == 0) spps.push_back(spp);
+        }
+    }
+    out.close();
+    std::vector<std::string> csvs = {csv.string()};
+    if (args.mitsuba) {
+        fs::path mcsv = args.out_dir / "mitsuba.csv";
+        std::string defines;
+        for (auto &[k, v] : args.parser.defines) defines += fmt::format(" -D {}={}", k, v);
+        int rc = run_python(fmt::format("{}/converge_mitsuba.py {} --ref {} --ref-var {} --spp {} "
+                                        "-o {}{}",
+                                        RADIANT_TOOLS_DIR, args.scene.string(), args.ref.string(),
+                                        args.ref_var.string(), fmt::join(spps, ","),
+                                        mcsv.string(), defines));
+        if (rc != 0) throw Error("the Mitsuba run failed (is the tools venv set up? bash tools/venv.sh)");
+        csvs.push_back(mcsv.string());
+    }
+    int rc = run_python(fmt::format("{}/plot_converge.py -o {} {}", RADIANT_TOOLS_DIR,
+                                    (args.out_dir / "converge.png").string(), fmt::join(csvs, " ")));
+    if (rc != 0) warn("no plot: the tools venv is missing (bash tools/venv.sh); the CSV is {}", csv.string());
+    return 0;
+}
+
+} // namespace radiant::cli
