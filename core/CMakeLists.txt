@@ -1,6 +1,7 @@
 add_library(radiant-core SHARED
   src/compare.cpp
   src/discrete.cpp
+  src/emitter.cpp
   src/error.cpp
   src/film.cpp
   src/image_io.cpp

@@ -3,9 +3,10 @@
 seed each) with the scalar_rgb variant (or --variant), times mi.render alone, and writes
 renderer,integrator,spp,seconds,relmse rows, relMSE corrected by the reference variance."""
 import argparse
+import glob
+import os
 import time
 
-import mitsuba as mi
 import numpy as np
 
 
@@ -14,15 +15,22 @@ def main():
     ap.add_argument("scene")
     ap.add_argument("--ref", required=True)
     ap.add_argument("--ref-var", required=True)
+    ap.add_argument("--ref-spp", type=int, required=True, help="samples per pixel of the reference")
     ap.add_argument("--spp", required=True, help="comma-separated sample counts")
     ap.add_argument("--variant", default="scalar_rgb")
     ap.add_argument("-o", "--output", required=True)
     ap.add_argument("-D", action="append", default=[], help="name=value")
     args = ap.parse_args()
+    if "llvm" in args.variant and "DRJIT_LIBLLVM_PATH" not in os.environ:
+        # Dr.Jit's LLVM backend needs libLLVM; Debian's libllvm15 (or 14) package has it.
+        found = sorted(glob.glob("/usr/lib/x86_64-linux-gnu/libLLVM-1[45].so.1"), reverse=True)
+        if found:
+            os.environ["DRJIT_LIBLLVM_PATH"] = found[0]
+    import mitsuba as mi
+
     mi.set_variant(args.variant)
     ref = np.array(mi.Bitmap(args.ref), dtype=np.float64)[..., :3]
-    ref_spp = int(mi.Bitmap(args.ref).metadata()["mitsuba:spp"])
-    var = np.array(mi.Bitmap(args.ref_var), dtype=np.float64)[..., :3] / ref_spp
+    var = np.array(mi.Bitmap(args.ref_var), dtype=np.float64)[..., :3] / args.ref_spp
     defines = dict(d.split("=", 1) for d in args.D)
     rng = np.random.default_rng(77)
     scene = mi.load_file(args.scene, **defines)

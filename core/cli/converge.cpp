@@ -27,7 +27,8 @@ double corrected_relmse(const Image &x, const Estimate &ref) {
 
 int run_python(const std::string &args) {
     const char *py = std::getenv("RADIANT_PYTHON");
-    std::string python = py ? py : (fs::path(RADIANT_TOOLS_DIR).parent_path() / ".venv/bin/python").string();
+    std::string python =
+        py ? py : (fs::path(RADIANT_TOOLS_DIR).parent_path() / ".venv/bin/python").string();
     std::string cmd = python + " " + args;
     return std::system(cmd.c_str());
 }
@@ -51,7 +52,8 @@ int converge(const ConvergeArgs &args) {
         Scene scene(load_scene_file(args.scene, opts));
         std::string name = scene.integrator().plugin_name();
         double total = 0;
-        for (uint32_t spp = 1, step = 0; total < args.budget && spp <= args.max_spp; spp *= 2, ++step) {
+        for (uint32_t spp = 1, step = 0; total < args.budget && spp <= args.max_spp;
+             spp *= 2, ++step) {
             Sampler &sampler = scene.sensor().sampler();
             sampler.set_sample_count(spp);
             sampler.set_seed(1000 * k + step + 1);
@@ -75,20 +77,29 @@ int converge(const ConvergeArgs &args) {
     out.close();
     std::vector<std::string> csvs = {csv.string()};
     if (args.mitsuba) {
-        fs::path mcsv = args.out_dir / "mitsuba.csv";
         std::string defines;
         for (auto &[k, v] : args.parser.defines) defines += fmt::format(" -D {}={}", k, v);
-        int rc = run_python(fmt::format("{}/converge_mitsuba.py {} --ref {} --ref-var {} --spp {} "
-                                        "-o {}{}",
-                                        RADIANT_TOOLS_DIR, args.scene.string(), args.ref.string(),
-                                        args.ref_var.string(), fmt::join(spps, ","),
-                                        mcsv.string(), defines));
-        if (rc != 0) throw Error("the Mitsuba run failed (is the tools venv set up? bash tools/venv.sh)");
-        csvs.push_back(mcsv.string());
+        for (const std::string &variant : args.mitsuba_variants) {
+            fs::path mcsv = args.out_dir / ("mitsuba-" + variant + ".csv");
+            int rc = run_python(fmt::format("{}/converge_mitsuba.py {} --ref {} --ref-var {} "
+                                            "--ref-spp {} --spp {} --variant {} "
+                                            "-o {}{}",
+                                            RADIANT_TOOLS_DIR, args.scene.string(),
+                                            args.ref.string(), args.ref_var.string(), ref.spp,
+                                            fmt::join(spps, ","), variant, mcsv.string(), defines));
+            if (rc != 0)
+                throw Error(fmt::format("the Mitsuba {} run failed (is the tools venv set up? "
+                                        "bash tools/venv.sh)",
+                                        variant));
+            csvs.push_back(mcsv.string());
+        }
     }
-    int rc = run_python(fmt::format("{}/plot_converge.py -o {} {}", RADIANT_TOOLS_DIR,
-                                    (args.out_dir / "converge.png").string(), fmt::join(csvs, " ")));
-    if (rc != 0) warn("no plot: the tools venv is missing (bash tools/venv.sh); the CSV is {}", csv.string());
+    int rc =
+        run_python(fmt::format("{}/plot_converge.py -o {} {}", RADIANT_TOOLS_DIR,
+                               (args.out_dir / "converge.png").string(), fmt::join(csvs, " ")));
+    if (rc != 0)
+        warn("no plot: the tools venv is missing (bash tools/venv.sh); the CSV is {}",
+             csv.string());
     return 0;
 }
 

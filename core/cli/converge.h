@@ -17,11 +17,14 @@ struct ConvergeArgs {
     uint32_t max_spp = 1u << 16;
     int threads = 0;
     bool mitsuba = false;
+    /// Mitsuba variants to time with --mitsuba.
+    std::vector<std::string> mitsuba_variants = {"scalar_rgb"};
     ParserOptions parser;
 };
 
 /// Renders at 1, 2, 4, ... spp (a fresh seed each step) until the time budget per integrator
-/// is spent; writes radiant.csv (and mitsuba.csv with --mitsuba) and converge.png to out_dir.
+/// is spent; writes radiant.csv (and mitsuba-VARIANT.csv with --mitsuba) and converge.png to
+/// out_dir.
 int converge(const ConvergeArgs &args);
 
 } // namespace radiant::cli

@@ -80,11 +80,18 @@ int main(int argc, char **argv) {
     converge->add_option("scene", cv.scene, "Mitsuba 3 XML scene")->required();
     converge->add_option("--ref", cv.ref, "Reference mean EXR (or moment EXR)")->required();
     converge->add_option("--ref-var", cv.ref_var, "Reference per-sample variance EXR");
-    converge->add_option("--integrators", cv_integrators, "Comma-separated integrator plugins (default: the scene's)");
+    converge->add_option("--integrators", cv_integrators,
+                         "Comma-separated integrator plugins (default: the scene's)");
     converge->add_option("--budget", cv.budget, "Seconds of rendering per integrator (default 60)");
     converge->add_option("--max-spp", cv.max_spp, "Largest sample count (default 65536)");
     converge->add_option("--threads", cv.threads, "Worker threads (default: all cores)");
-    converge->add_flag("--mitsuba", cv.mitsuba, "Also time Mitsuba 3 (tools venv) at the same counts");
+    converge->add_flag("--mitsuba", cv.mitsuba,
+                       "Also time Mitsuba 3 (tools venv) at the same counts");
+    converge
+        ->add_option("--mitsuba-variants", cv.mitsuba_variants,
+                     "Mitsuba variants for --mitsuba (default scalar_rgb; llvm_ad_rgb uses "
+                     "Debian's libLLVM)")
+        ->delimiter(',');
     converge->add_option("-o,--output", cv.out_dir, "Folder for the CSVs and converge.png");
     converge->add_option("--plugin-path", plugin_path)->take_all();
     add_defines(*converge, cv_defines);
@@ -106,7 +113,8 @@ int main(int argc, char **argv) {
             for (size_t start = 0; start < cv_integrators.size();) {
                 size_t end = cv_integrators.find(',', start);
                 if (end == std::string::npos) end = cv_integrators.size();
-                if (end > start) cv.integrators.push_back(cv_integrators.substr(start, end - start));
+                if (end > start)
+                    cv.integrators.push_back(cv_integrators.substr(start, end - start));
                 start = end + 1;
             }
             return cli::converge(cv);

@@ -124,6 +124,7 @@ Image read_image(const fs::path &file) {
     if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, img.data.data()))
         throw Error(fmt::format("cannot read image '{}': {}", file.string(), in->geterror()));
     for (const auto &p : spec.extra_attribs) img.metadata[p.name().string()] = p.get_string();
+    img.metadata["radiant:source_format"] = spec.format.c_str();
     return img;
 }
 

@@ -1,5 +1,6 @@
 #include "radiant/parser.h"
 #include "radiant/bsdf.h"
+#include "radiant/logging.h"
 #include "radiant/plugin.h"
 #include "spectrum.h"
 
@@ -228,7 +229,14 @@ private:
             wl.push_back(float(a[0])), val.push_back(float(b[0]));
         }
         if (wl.size() < 2) throw Error("a spectrum needs at least two wavelengths", f.loc(n));
-        return spectrum_to_rgb(wl, val);
+        Color c = spectrum_to_rgb(wl, val);
+        // Outside the sRGB gamut some components go negative; Mitsuba clamps them too.
+        if (c.r < 0 || c.g < 0 || c.b < 0) {
+            warn("{}: spectrum is outside the sRGB gamut, negative components clamped to 0",
+                 f.loc(n).str());
+            for (int k = 0; k < 3; ++k) c[k] = std::max(c[k], 0.f);
+        }
+        return c;
     }
 
     fs::path resolve(const std::string &file) {

@@ -98,6 +98,9 @@ Scene::Scene(SceneObjects objects) : m_obj(std::move(objects)), m_embree(new Emb
     if (rtcGetDeviceError(e.device) != RTC_ERROR_NONE)
         throw Error("Embree failed to build the scene");
 
+    if (m_bbox.valid())
+        m_sphere = {m_bbox.center(), std::max(norm(m_bbox.hi - m_bbox.lo) * 0.5f, 1e-3f)};
+
     for (const auto &shape : m_obj.shapes)
         if (Emitter *em = shape->emitter()) {
             em->set_shape(shape.get());

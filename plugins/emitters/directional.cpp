@@ -25,11 +25,8 @@ public:
     }
 
     void set_scene(const Scene &scene) override {
-        const BoundingBox &b = scene.bbox();
-        if (b.valid()) {
-            m_center = b.center();
-            m_radius = std::max(norm(b.hi - b.lo) * 0.5f, 1e-3f);
-        }
+        m_center = scene.bounding_sphere().center;
+        m_radius = scene.bounding_sphere().radius;
     }
 
     std::pair<DirectionSample, Color> sample_direction(const SurfaceInteraction &ref,

@@ -8,7 +8,7 @@
 #include "radiant/scene.h"
 #include "radiant/warp.h"
 
-#include <OpenImageIO/imageio.h>
+#include "radiant/image_io.h"
 
 namespace radiant {
 
@@ -46,8 +46,8 @@ public:
     }
 
     void set_scene(const Scene &scene) override {
-        const BoundingBox &b = scene.bbox();
-        if (b.valid()) m_center = b.center(), m_radius = std::max(norm(b.hi - b.lo) * 0.5f, 1e-3f);
+        m_center = scene.bounding_sphere().center;
+        m_radius = scene.bounding_sphere().radius;
     }
 
     std::pair<DirectionSample, Color> sample_direction(const SurfaceInteraction &ref,
@@ -101,18 +101,17 @@ public:
 
 private:
     void load(const Properties &props, const std::string &file, float scale) {
-        auto in = OIIO::ImageInput::open(file);
-        if (!in)
-            throw props.error("filename",
-                              fmt::format("cannot read '{}': {}", file, OIIO::geterror()));
-        const OIIO::ImageSpec &spec = in->spec();
-        m_w = spec.width, m_h = spec.height;
+        Image img;
+        try {
+            img = read_image(file);
+        } catch (const Error &e) {
+            throw props.error("filename", e.message());
+        }
+        m_w = img.width, m_h = img.height;
         if (m_w < 2 || m_h < 3)
             throw props.error("filename", "an environment map needs at least 2x3 pixels");
-        int nc = spec.nchannels;
-        std::vector<float> data(size_t(m_w) * m_h * nc);
-        if (!in->read_image(0, 0, 0, nc, OIIO::TypeDesc::FLOAT, data.data()))
-            throw props.error("filename", fmt::format("cannot read '{}'", file));
+        size_t nc = img.channels.size();
+        const std::vector<float> &data = img.data;
         m_texels.resize(size_t(m_w) * m_h);
         for (size_t k = 0; k < m_texels.size(); ++k) {
             const float *p = &data[k * nc];

@@ -21,16 +21,9 @@ public:
 
     std::pair<DirectionSample, Color> sample_direction(const SurfaceInteraction &ref,
                                                        Point2f) const override {
-        DirectionSample ds;
-        ds.p = m_position;
-        Vector3f d = m_position - ref.p;
-        float dist2 = squared_norm(d);
-        if (!(dist2 > 0)) return {ds, {}};
-        ds.dist = std::sqrt(dist2);
-        ds.d = d / ds.dist;
-        ds.n = -ds.d;
-        ds.pdf = 1, ds.delta = true;
-        return {ds, m_intensity / dist2};
+        DirectionSample ds = point_direction_sample(ref, m_position);
+        if (ds.dist == 0) return {ds, {}};
+        return {ds, m_intensity / (ds.dist * ds.dist)};
     }
 
     float pdf_direction(const SurfaceInteraction &, const DirectionSample &) const override {

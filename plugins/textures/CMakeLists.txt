@@ -1,1 +1,1 @@
-radiant_add_plugin(bitmap SOURCES bitmap.cpp LIBS PkgConfig::OIIO)
+radiant_add_plugin(bitmap SOURCES bitmap.cpp)

@@ -3,7 +3,7 @@
 #include "radiant/plugin.h"
 #include "radiant/texture.h"
 
-#include <OpenImageIO/imageio.h>
+#include "radiant/image_io.h"
 
 #include <cmath>
 #include <vector>
@@ -26,21 +26,20 @@ public:
         m_nearest = filter == "nearest";
         m_wrap = wrap == "repeat" ? Wrap::Repeat : wrap == "mirror" ? Wrap::Mirror : Wrap::Clamp;
 
-        auto in = OIIO::ImageInput::open(file);
-        if (!in)
-            throw props.error("filename",
-                              fmt::format("cannot read '{}': {}", file, OIIO::geterror()));
-        const OIIO::ImageSpec &spec = in->spec();
-        m_w = spec.width, m_h = spec.height;
-        int nc = spec.nchannels;
-        std::vector<float> data(size_t(m_w) * m_h * nc);
-        if (!in->read_image(0, 0, 0, nc, OIIO::TypeDesc::FLOAT, data.data()))
-            throw props.error("filename", fmt::format("cannot read '{}'", file));
+        Image img;
+        try {
+            img = read_image(file);
+        } catch (const Error &e) {
+            throw props.error("filename", e.message());
+        }
+        m_w = img.width, m_h = img.height;
         // Integer formats hold sRGB-encoded values unless the scene says they are raw.
-        bool srgb = !raw && !spec.format.is_floating_point();
+        const std::string &format = img.metadata["radiant:source_format"];
+        bool srgb = !raw && format != "half" && format != "float" && format != "double";
+        size_t nc = img.channels.size();
         m_texels.resize(size_t(m_w) * m_h);
         for (size_t i = 0; i < m_texels.size(); ++i) {
-            const float *p = &data[i * nc];
+            const float *p = &img.data[i * nc];
             Color c = nc >= 3 ? Color(p[0], p[1], p[2]) : Color(p[0]);
             if (srgb)
                 for (int k = 0; k < 3; ++k) c[k] = srgb_to_linear(c[k]);

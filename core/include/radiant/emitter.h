@@ -34,6 +34,10 @@ struct DirectionSample {
     bool delta = false;
 };
 
+/// The sample of a light at point `p` seen from `ref`: delta, pdf 1, facing `ref`. Its `dist`
+/// is 0 when `p` coincides with `ref.p`.
+DirectionSample point_direction_sample(const SurfaceInteraction &ref, Point3f p);
+
 class Emitter : public Object {
 public:
     static constexpr PluginKind Kind = PluginKind::Emitter;

@@ -18,7 +18,8 @@ std::vector<std::string> display_views();
 /// (share/radiant/ocio/config.ocio beside the program, or $RADIANT_OCIO_CONFIG).
 void write_image(const Image &img, const std::filesystem::path &file,
                  const std::string &view = "sRGB");
-/// Reads any format OpenImageIO knows into float channels.
+/// Reads any format OpenImageIO knows into float channels. The metadata entry
+/// "radiant:source_format" names the file's own pixel type ("uint8", "half", "float", ...).
 Image read_image(const std::filesystem::path &file);
 
 } // namespace radiant

@@ -22,6 +22,11 @@ struct SceneObjects {
     std::vector<std::shared_ptr<Emitter>> emitters;
 };
 
+struct BoundingSphere {
+    Point3f center;
+    float radius = 1e-3f;
+};
+
 class Scene {
 public:
     /// Builds the BVH and the emitter table. The scene keeps the objects alive.
@@ -55,12 +60,15 @@ public:
     Sensor &sensor() const { return *m_obj.sensor; }
     Integrator &integrator() const { return *m_obj.integrator; }
     const BoundingBox &bbox() const { return m_bbox; }
+    /// The sphere around the bounding box; infinite emitters put their samples and rays on it.
+    const BoundingSphere &bounding_sphere() const { return m_sphere; }
 
 private:
     SceneObjects m_obj;
     std::vector<const Emitter *> m_environment;
     DiscreteDistribution m_emitter_distr;
     BoundingBox m_bbox;
+    BoundingSphere m_sphere;
     struct Embree;
     std::unique_ptr<Embree> m_embree;
 };

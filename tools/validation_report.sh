@@ -1,0 +1,30 @@
+#!/usr/bin/env bash
+# Runs `radiant converge --mitsuba` on every scene of scenes/validation/list.txt and writes
+# the plots and the time-to-error table to docs/validation/ (needs the tools venv).
+#   bash tools/validation_report.sh [BUDGET_SECONDS]
+set -euo pipefail
+cd "$(dirname "$0")/.."
+budget=${1:-10}
+out=docs/validation
+mkdir -p "$out"
+table="$out/time-to-error.md"
+{
+  echo "| scene | renderer | relMSE 1e-2 | relMSE 1e-3 |"
+  echo "| --- | --- | --- | --- |"
+} > "$table"
+grep -v '^#' scenes/validation/list.txt | while read -r name file rest; do
+  [ -n "$name" ] || continue
+  defines=()
+  for kv in $rest; do [[ $kv == !* ]] || defines+=(-D "$kv"); done
+  dir=$(mktemp -d)
+  build/bin/radiant converge "$file" --ref "scenes/refs/$name.exr" --ref-var "scenes/refs/$name-var.exr" \
+    --budget "$budget" --mitsuba --mitsuba-variants scalar_rgb,llvm_ad_rgb -o "$dir" "${defines[@]}" > "$dir/log.txt"
+  cp "$dir/converge.png" "$out/$name.png"
+  grep ': relMSE 1e-2 in' "$dir/log.txt" | while IFS= read -r line; do
+    who=${line%%:*}
+    rest=${line#*: relMSE 1e-2 in }
+    echo "| $name | $who | ${rest%%, 1e-3 in *} | ${rest##*, 1e-3 in } |" >> "$table"
+  done
+  rm -rf "$dir"
+done
+cat "$table"
