@@ -1,0 +1,160 @@
+// Shapes: hits, normals and flip_normals, uvs, area sampling, triangle meshes of themselves,
+// mesh files (OBJ, ASCII and binary PLY) and their errors.
+#include "common.h"
+#include "radiant/mesh.h"
+#include "radiant/scene.h"
+
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <fstream>
+
+using namespace radiant;
+
+namespace {
+
+std::shared_ptr<Shape> shape(const std::string &xml) {
+    auto objs = load_scene_string("<scene version=\"3.0.0\">" + xml + "</scene>");
+    return objs.shapes.at(0);
+}
+
+double mesh_area(const TriangleMesh &m) {
+    double a = 0;
+    for (size_t f = 0; f < m.indices.size(); f += 3) {
+        Point3f p0 = m.positions[m.indices[f]], p1 = m.positions[m.indices[f + 1]],
+                p2 = m.positions[m.indices[f + 2]];
+        a += 0.5 * norm(cross(p1 - p0, p2 - p0));
+    }
+    return a;
+}
+
+/// The hit of a ray from `o` along `d` against the single shape of a scene.
+SurfaceInteraction hit(const std::string &xml, Point3f o, Vector3f d) {
+    Scene scene(load_scene_string("<scene version=\"3.0.0\">" + xml + "</scene>"));
+    return scene.ray_intersect(Ray(o, normalize(d)));
+}
+
+const char *Transformed = R"(<transform name="to_world"><scale value="2"/>
+    <rotate x="1" angle="30"/><translate x="0.5" y="-1" z="0.25"/></transform>)";
+
+} // namespace
+
+TEST(Shapes, EveryShapeMeshesItselfWithItsArea) {
+    for (const char *type : {"rectangle", "cube", "sphere", "disk"}) {
+        auto s = shape(fmt::format("<shape type=\"{}\">{}</shape>", type, Transformed));
+        double expected = s->surface_area();
+        TriangleMesh m = s->to_mesh();
+        // Curved shapes are tessellated, so their mesh is a little smaller.
+        EXPECT_NEAR(mesh_area(m) / expected, 1.0, std::string(type) == "sphere" ? 5e-3 : 2e-3)
+            << type;
+        EXPECT_GT(m.indices.size(), 0u);
+        for (int i = 0; i < 200; ++i) {
+            PositionSample ps = s->sample_position({(i % 20 + 0.5f) / 20, (i / 20 + 0.5f) / 10});
+            EXPECT_NEAR(ps.pdf * expected, 1.0, 1e-4) << type;
+            EXPECT_NEAR(norm(ps.n), 1.0, 1e-5) << type;
+        }
+    }
+    EXPECT_NEAR(shape("<shape type=\"sphere\"><float name=\"radius\" value=\"2\"/></shape>")
+                    ->surface_area(),
+                16 * Pi, 1e-3);
+    EXPECT_NEAR(shape("<shape type=\"disk\"/>")->surface_area(), Pi, 1e-5);
+    EXPECT_NEAR(shape("<shape type=\"cube\"/>")->surface_area(), 24, 1e-5);
+}
+
+TEST(Shapes, HitsNormalsAndFlipNormals) {
+    struct Case {
+        const char *type;
+        float t;
+    } cases[] = {{"rectangle", 3}, {"disk", 3}, {"sphere", 2}, {"cube", 2}};
+    for (auto [type, t] : cases) {
+        for (bool flip : {false, true}) {
+            std::string xml = fmt::format(
+                "<shape type=\"{}\"><boolean name=\"flip_normals\" value=\"{}\"/></shape>", type,
+                flip ? "true" : "false");
+            SurfaceInteraction si = hit(xml, {0, 0, 3}, {0, 0, -1});
+            ASSERT_TRUE(si.is_valid()) << type;
+            EXPECT_NEAR(si.t, t, 1e-5) << type;
+            EXPECT_NEAR(si.n.z, flip ? -1 : 1, 1e-5) << type;
+            EXPECT_NEAR(si.sh_frame.n.z, flip ? -1 : 1, 1e-5) << type;
+            EXPECT_NEAR(si.wi.z, flip ? -1 : 1, 1e-5) << type;
+        }
+    }
+    // Misses and rays leaving the surface.
+    EXPECT_FALSE(hit("<shape type=\"sphere\"/>", {3, 3, 3}, {0, 0, -1}).is_valid());
+    EXPECT_FALSE(hit("<shape type=\"disk\"/>", {1.5f, 0, 3}, {0, 0, -1}).is_valid());
+    SurfaceInteraction inside = hit("<shape type=\"sphere\"/>", {0, 0, 0}, {0, 0, 1});
+    ASSERT_TRUE(inside.is_valid());
+    EXPECT_NEAR(inside.t, 1, 1e-5);
+}
+
+TEST(Shapes, UvsFollowMitsuba) {
+    // rectangle: uv = ((x + 1) / 2, (y + 1) / 2).
+    SurfaceInteraction r = hit("<shape type=\"rectangle\"/>", {0.5f, -0.5f, 2}, {0, 0, -1});
+    EXPECT_NEAR(r.uv.x, 0.75, 1e-5);
+    EXPECT_NEAR(r.uv.y, 0.25, 1e-5);
+    // sphere: u = phi / 2pi about +Z, v = theta / pi from +Z.
+    SurfaceInteraction s = hit("<shape type=\"sphere\"/>", {0, 3, 0}, {0, -1, 0});
+    EXPECT_NEAR(s.uv.x, 0.25, 1e-4);
+    EXPECT_NEAR(s.uv.y, 0.5, 1e-4);
+}
+
+TEST(Shapes, SphereRejectsNonUniformScale) {
+    EXPECT_THROW(
+        shape(
+            R"(<shape type="sphere"><transform name="to_world"><scale x="1" y="2" z="1"/></transform></shape>)"),
+        Error);
+    EXPECT_THROW(shape(R"(<shape type="sphere"><float name="radius" value="0"/></shape>)"), Error);
+}
+
+TEST(Shapes, MeshFilesAsciiAndBinary) {
+    std::string obj = test::write_temp(
+        "tri.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 0 1\nf 1/1 2/2 3/3\n");
+    std::string ply_ascii = test::write_temp("tri_ascii.ply", R"(ply
+format ascii 1.0
+element vertex 3
+property float x
+property float y
+property float z
+element face 1
+property list uchar int vertex_indices
+end_header
+0 0 0
+1 0 0
+0 1 0
+3 0 1 2
+)");
+    std::string header =
+        "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\n"
+        "property float y\nproperty float z\nelement face 1\n"
+        "property list uchar int vertex_indices\nend_header\n";
+    std::string ply_binary = test::write_temp("tri_binary.ply", "");
+    {
+        std::ofstream out(ply_binary, std::ios::binary);
+        out << header;
+        float v[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
+        out.write(reinterpret_cast<const char *>(v), sizeof v);
+        unsigned char n = 3;
+        int idx[3] = {0, 1, 2};
+        out.write(reinterpret_cast<const char *>(&n), 1);
+        out.write(reinterpret_cast<const char *>(idx), sizeof idx);
+    }
+    for (auto [type, file] : {std::pair{"obj", obj}, {"ply", ply_ascii}, {"ply", ply_binary}}) {
+        auto s = shape(fmt::format(
+            R"(<shape type="{}"><string name="filename" value="{}"/></shape>)", type, file));
+        const Mesh *m = s->as_mesh();
+        ASSERT_TRUE(m) << file;
+        EXPECT_EQ(m->triangle_count(), 1u) << file;
+        EXPECT_NEAR(m->surface_area(), 0.5, 1e-6) << file;
+        EXPECT_FALSE(m->has_normals()) << file;
+        EXPECT_EQ(m->has_uvs(), std::string(type) == "obj") << file;
+    }
+    try {
+        load_scene_string(
+            R"(<scene version="3.0.0"><shape type="obj"><string name="filename" value="/nonexistent.obj"/></shape></scene>)",
+            {}, "m.xml");
+        FAIL();
+    } catch (const Error &e) {
+        EXPECT_NE(std::string(e.what()).find("m.xml:1:"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("cannot load mesh"), std::string::npos) << e.what();
+    }
+}
