@@ -46,7 +46,7 @@ std::vector<RefScene> read_list() {
             else
                 s.defines[kv.substr(0, kv.find('='))] = kv.substr(kv.find('=') + 1);
         }
-        list.push_back(s);
+        if (!s.flags.count("speed-only")) list.push_back(s);
     }
     return list;
 }

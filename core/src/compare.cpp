@@ -116,7 +116,8 @@ CompareResult compare(const Estimate &test, const Estimate &ref, const CompareOp
             vx = std::max(vx, vr * double(ref.spp) / double(test.spp));
         double var = vx + vr, p;
         if (var <= 0) {
-            p = std::abs(d) <= 1e-6 * std::max(1.0, std::abs(double(r.data[i]))) ? 1 : 0;
+            // Exact in both (a light seen directly or in a mirror): equal up to float rounding.
+            p = std::abs(d) <= 1e-5 * std::max(1.0, std::abs(double(r.data[i]))) ? 1 : 0;
         } else if (welch && vx > 0 && vr > 0) {
             // Welch's t-test with the Welch-Satterthwaite degrees of freedom.
             double nx = std::max(2.0, double(test.spp)), nr = std::max(2.0, double(ref.spp));
@@ -136,7 +137,7 @@ CompareResult compare(const Estimate &test, const Estimate &ref, const CompareOp
     res.pass_fraction = double(passed) / double(n);
     res.pixels_ok = res.pass_fraction >= opts.min_pass_fraction;
     res.global_p = sum_var > 0 ? two_sided_normal(sum_d / std::sqrt(sum_var))
-                               : (std::abs(sum_d) <= 1e-6 * std::max(1.0, sum_r) ? 1.0 : 0.0);
+                               : (std::abs(sum_d) <= 1e-5 * std::max(1.0, sum_r) ? 1.0 : 0.0);
     res.global_ok = res.global_p > opts.alpha;
     res.bias = sum_r > 0 ? sum_d / sum_r : 0;
     res.bias_stderr = sum_r > 0 ? std::sqrt(sum_var) / sum_r : 0;

@@ -10,7 +10,7 @@ ImageBlock::ImageBlock(int ox, int oy, int w, int h, const ReconstructionFilter 
     : m_ox(ox), m_oy(oy), m_w(w), m_h(h), m_filter(filter) {
     m_border = filter ? int(std::ceil(filter->radius() - 0.5f)) : 0;
     m_channels = moments ? 7 : 4;
-    m_data.assign(size_t(w + 2 * m_border) * (h + 2 * m_border) * m_channels, 0.f);
+    m_data.assign(size_t(w + 2 * m_border) * (h + 2 * m_border) * m_channels, 0.0);
 }
 
 void ImageBlock::put(Point2f pos, Color value) {
@@ -30,7 +30,7 @@ void ImageBlock::put(Point2f pos, Color value) {
         for (int x = x0; x <= x1; ++x) {
             float w = wx[x - x0] * wy[y - y0];
             if (w == 0) continue;
-            float *px =
+            double *px =
                 &m_data[(size_t(y - m_oy + m_border) * bw + (x - m_ox + m_border)) * m_channels];
             px[0] += w * value.r, px[1] += w * value.g, px[2] += w * value.b, px[3] += w;
             if (m_channels == 7)
@@ -73,7 +73,7 @@ void Film::put_block(const ImageBlock &b) {
         for (int x = 0; x < bw; ++x) {
             int fx = b.m_ox - b.m_border + x;
             if (fx < 0 || fx >= m_width) continue;
-            const float *src = &b.m_data[(size_t(y) * bw + x) * c];
+            const double *src = &b.m_data[(size_t(y) * bw + x) * c];
             double *dst = &m_data[(size_t(fy) * m_width + fx) * c];
             for (int k = 0; k < c; ++k) dst[k] += src[k];
         }

@@ -39,7 +39,9 @@ private:
     friend class Film;
     int m_ox, m_oy, m_w, m_h, m_border, m_channels;
     const ReconstructionFilter *m_filter;
-    std::vector<float> m_data;
+    /// Double sums: a pixel's thousands of samples must not lose digits (a mirror's exact
+    /// reflection of a light is compared to Mitsuba's to 1e-5).
+    std::vector<double> m_data;
 };
 
 class Film : public Object {

@@ -43,6 +43,11 @@ public:
     /// Adds a nested object; unnamed ones get the names "_arg_0", "_arg_1", ...
     void set_object(std::string name, ObjectPtr obj, SourceLocation loc);
     bool has(const std::string &name) const { return find(name) != nullptr; }
+    /// The type of entry `name`, if there is one (for parameters that take several types).
+    std::optional<PropertyType> type_of(const std::string &name) const {
+        const Property *p = find(name);
+        return p ? std::optional(p->type) : std::nullopt;
+    }
 
     bool get_bool(const std::string &name, std::optional<bool> def = {}) const;
     int64_t get_int(const std::string &name, std::optional<int64_t> def = {}) const;

@@ -1,0 +1,34 @@
+// Fresnel reflectance of dielectric and conductor interfaces (unpolarized light).
+#pragma once
+
+#include "radiant/color.h"
+#include "radiant/math.h"
+
+namespace radiant {
+
+struct DielectricFresnel {
+    /// Reflected fraction in [0, 1]; 1 under total internal reflection.
+    float reflectance;
+    /// Cosine of the refracted direction, with the sign of the side it leaves on; 0 under TIR.
+    float cos_theta_t;
+    /// Relative IOR across the interface in the direction of travel (n_t / n_i), and its inverse.
+    float eta_it, eta_ti;
+};
+
+/// Fresnel equations for light arriving at cosine `cos_theta_i` (negative: from inside) on an
+/// interface of relative IOR `eta` = n_inside / n_outside.
+DielectricFresnel fresnel_dielectric(float cos_theta_i, float eta);
+
+/// Reflectance of a conductor of complex relative IOR eta + i k, per channel, at |cos_theta_i|.
+Color fresnel_conductor(float cos_theta_i, const Color &eta, const Color &k);
+
+/// Mirror direction of `wi` about +Z (local shading frame).
+inline Vector3f reflect(Vector3f wi) {
+    return {-wi.x, -wi.y, wi.z};
+}
+/// Refracted direction of `wi` about +Z, given the refracted cosine and eta_ti.
+inline Vector3f refract(Vector3f wi, float cos_theta_t, float eta_ti) {
+    return {-eta_ti * wi.x, -eta_ti * wi.y, cos_theta_t};
+}
+
+} // namespace radiant

@@ -1,0 +1,54 @@
+// Smooth conductor (Mitsuba 3 `conductor`): a perfect specular reflector with the Fresnel
+// reflectance of a complex index of refraction. The default material "none" is a mirror that
+// reflects everything.
+#include "common/fresnel.h"
+#include "common/ior.h"
+#include "radiant/bsdf.h"
+#include "radiant/plugin.h"
+#include "radiant/texture.h"
+
+namespace radiant {
+
+class Conductor final : public BSDF {
+public:
+    explicit Conductor(const Properties &props) {
+        if (props.has("eta") || props.has("k")) {
+            if (props.has("material"))
+                throw props.error("material", "give either material or eta and k, not both");
+            m_eta = props.get_color("eta", Color(0.f));
+            m_k = props.get_color("k", Color(1.f));
+        } else {
+            std::string material = props.get_string("material", "none");
+            if (!conductor_ior(material, m_eta, m_k))
+                throw props.error("material", fmt::format("unknown conductor '{}' (one of: {})",
+                                                          material, conductor_names()));
+        }
+        m_specular = props.get_texture("specular_reflectance", Color(1.f));
+        m_flags = DeltaReflection;
+    }
+
+    std::pair<BSDFSample, Color> sample(const BSDFContext &, const SurfaceInteraction &si, float,
+                                        Point2f) const override {
+        BSDFSample bs;
+        if (si.wi.z <= 0) return {bs, {}};
+        bs.wo = reflect(si.wi);
+        bs.pdf = 1;
+        bs.sampled_flags = DeltaReflection;
+        return {bs, m_specular->eval(si) * fresnel_conductor(si.wi.z, m_eta, m_k)};
+    }
+
+    Color eval(const BSDFContext &, const SurfaceInteraction &, Vector3f) const override {
+        return {};
+    }
+    float pdf(const BSDFContext &, const SurfaceInteraction &, Vector3f) const override {
+        return 0;
+    }
+
+private:
+    Color m_eta, m_k;
+    std::shared_ptr<Texture> m_specular;
+};
+
+} // namespace radiant
+
+RADIANT_EXPORT_PLUGIN(radiant::Conductor, "Smooth conductor (Fresnel mirror)")

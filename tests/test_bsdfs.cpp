@@ -1,0 +1,164 @@
+// BSDFs: diffuse sampling by chi-square, and the smooth conductor and dielectric against the
+// Fresnel equations, with the hard cases (normal and grazing incidence, total internal
+// reflection, index-matched interfaces).
+#include "common.h"
+#include "radiant/bsdf.h"
+#include "radiant/plugin.h"
+#include "stat/chi2.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+using namespace radiant;
+
+namespace {
+
+/// A BSDF made through the registry from `type` and XML children.
+std::shared_ptr<BSDF> make(const std::string &type, const std::string &params = "") {
+    auto objs = load_scene_string(fmt::format(
+        R"(<scene version="3.0.0"><shape type="rectangle"><bsdf type="{}">{}</bsdf></shape></scene>)",
+        type, params));
+    return std::const_pointer_cast<BSDF>(
+        std::shared_ptr<const BSDF>(objs.shapes.at(0), objs.shapes.at(0)->bsdf()));
+}
+
+SurfaceInteraction at(float cos_theta, float phi = 0.3f) {
+    SurfaceInteraction si;
+    float s = safe_sqrt(1 - cos_theta * cos_theta);
+    si.wi = {s * std::cos(phi), s * std::sin(phi), cos_theta};
+    return si;
+}
+
+bool finite_nonnegative(const Color &c) {
+    return c.is_finite() && c.r >= 0 && c.g >= 0 && c.b >= 0;
+}
+
+} // namespace
+
+TEST(Diffuse, SamplingMatchesPdfAndRejectsAWrongOne) {
+    auto d = make("diffuse");
+    const BSDFContext ctx;
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<float> u(0, 1);
+    std::vector<float> cosines;
+    for (int i = 0; i < 5; ++i) cosines.push_back(0.05f + 0.9f * u(rng));
+    cosines.push_back(std::cos(radians(89)));
+    const double alpha = test::sidak(0.01, int(cosines.size()));
+    for (float c : cosines) {
+        SurfaceInteraction si = at(c);
+        auto sampler = [&](Point2f s) -> std::optional<Vector3f> {
+            auto [bs, w] = d->sample(ctx, si, 0.5f, s);
+            if (w.is_black()) return std::nullopt;
+            // The weight must be eval / pdf wherever the pdf is non-zero.
+            EXPECT_NEAR(w.r, d->eval(ctx, si, bs.wo).r / d->pdf(ctx, si, bs.wo), 1e-4);
+            return bs.wo;
+        };
+        auto pdf = [&](Vector3f wo) { return d->pdf(ctx, si, wo); };
+        test::SphereChi2Config cfg;
+        cfg.sample_count = 50000;
+        EXPECT_TRUE(test::sphere_chi2_test(sampler, pdf, cfg).passes(alpha)) << c;
+        auto wrong = [&](Vector3f wo) { return wo.z > 0 ? 0.5f * InvPi : 0.f; };
+        EXPECT_FALSE(test::sphere_chi2_test(sampler, wrong, cfg).passes(alpha)) << c;
+    }
+    // Light from below a one-sided diffuse surface is not reflected.
+    EXPECT_TRUE(d->sample(ctx, at(-0.5f), 0.5f, {0.3f, 0.3f}).second.is_black());
+}
+
+TEST(Conductor, NoneIsAPerfectMirrorAndNamedMetalsFollowFresnel) {
+    const BSDFContext ctx;
+    auto mirror = make("conductor");
+    for (float c : {1.f, 0.5f, 1e-4f}) {
+        auto [bs, w] = mirror->sample(ctx, at(c), 0.5f, {0.5f, 0.5f});
+        EXPECT_NEAR(w.r, 1, 1e-5) << c;
+        EXPECT_NEAR(bs.wo.z, c, 1e-6);
+        EXPECT_NEAR(bs.wo.x, -at(c).wi.x, 1e-6);
+        EXPECT_TRUE(bs.sampled_flags & DeltaReflection);
+    }
+    // Gold at normal incidence: ((n - 1)^2 + k^2) / ((n + 1)^2 + k^2) per channel.
+    auto gold = make("conductor", R"(<string name="material" value="Au"/>)");
+    auto [bs, w] = gold->sample(ctx, at(1), 0.5f, {0.5f, 0.5f});
+    const float n[3] = {0.143036f, 0.375307f, 1.44205f}, k[3] = {3.983f, 2.38556f, 1.60336f};
+    for (int i = 0; i < 3; ++i) {
+        float r = ((n[i] - 1) * (n[i] - 1) + k[i] * k[i]) / ((n[i] + 1) * (n[i] + 1) + k[i] * k[i]);
+        EXPECT_NEAR(w[i], r, 1e-4);
+    }
+    // Towards grazing incidence every conductor reflects everything.
+    EXPECT_GT(gold->sample(ctx, at(1e-4f), 0.5f, {0.5f, 0.5f}).second.b, 0.99f);
+    EXPECT_EQ(gold->eval(ctx, at(1), bs.wo), Color());
+    EXPECT_EQ(gold->pdf(ctx, at(1), bs.wo), 0.f);
+    EXPECT_THROW(make("conductor", R"(<string name="material" value="Unobtainium"/>)"), Error);
+    EXPECT_THROW(
+        make("conductor", R"(<string name="material" value="Au"/><rgb name="eta" value="1"/>)"),
+        Error);
+}
+
+TEST(Dielectric, LobesAreChosenByFresnelAndObeySnell) {
+    const BSDFContext radiance, importance{TransportMode::Importance};
+    auto glass = make("dielectric");
+    const float eta = 1.5046f / 1.000277f;
+    for (float c : {1.f, 0.8f, 0.3f, 0.02f}) {
+        SurfaceInteraction si = at(c);
+        int reflected = 0, n = 20000;
+        for (int i = 0; i < n; ++i) {
+            auto [bs, w] = glass->sample(radiance, si, (i + 0.5f) / n, {0.5f, 0.5f});
+            ASSERT_TRUE(finite_nonnegative(w));
+            if (bs.sampled_flags & DeltaReflection) {
+                ++reflected;
+                EXPECT_NEAR(w.r, 1, 1e-6);
+            } else {
+                // Snell: sin_t = sin_i / eta, and radiance is compressed by 1/eta^2.
+                float sin_i = safe_sqrt(1 - c * c), sin_t = safe_sqrt(1 - bs.wo.z * bs.wo.z);
+                EXPECT_NEAR(sin_t, sin_i / eta, 1e-5);
+                EXPECT_LT(bs.wo.z, 0);
+                EXPECT_NEAR(w.r, 1 / (eta * eta), 1e-5);
+                EXPECT_NEAR(bs.eta, eta, 1e-6);
+                EXPECT_NEAR(glass->sample(importance, si, (i + 0.5f) / n, {0.5f, 0.5f}).second.r, 1,
+                            1e-6);
+            }
+        }
+        // Schlick is not exact; compare the lobe frequency with the Fresnel equations.
+        float ci = c, ct = safe_sqrt(1 - (1 - c * c) / (eta * eta));
+        float rs = (ci - eta * ct) / (ci + eta * ct), rp = (eta * ci - ct) / (eta * ci + ct);
+        EXPECT_NEAR(double(reflected) / n, 0.5 * (rs * rs + rp * rp), 2e-4) << c;
+    }
+    // Normal incidence: ((eta - 1) / (eta + 1))^2, about 4%.
+    int reflected = 0;
+    for (int i = 0; i < 100000; ++i)
+        reflected += bool(
+            glass->sample(radiance, at(1), (i + 0.5f) / 1e5f, {0.5f, 0.5f}).first.sampled_flags &
+            DeltaReflection);
+    float r0 = (eta - 1) / (eta + 1);
+    EXPECT_NEAR(reflected / 1e5, r0 * r0, 1e-4);
+}
+
+TEST(Dielectric, TotalInternalReflectionGrazingAndIndexMatched) {
+    const BSDFContext ctx;
+    auto glass = make("dielectric");
+    // From inside, beyond the critical angle (about 41.7 degrees from the normal).
+    for (float c : {-0.5f, -0.2f, -1e-3f}) {
+        for (float u : {0.01f, 0.5f, 0.99f}) {
+            auto [bs, w] = glass->sample(ctx, at(c), u, {0.5f, 0.5f});
+            EXPECT_TRUE(bs.sampled_flags & DeltaReflection) << c;
+            EXPECT_NEAR(bs.wo.z, c, 1e-6);
+            EXPECT_NEAR(w.r, 1, 1e-6);
+        }
+    }
+    // Exactly on the surface: no sample, and no NaN.
+    auto [bs0, w0] = glass->sample(ctx, at(0), 0.5f, {0.5f, 0.5f});
+    EXPECT_TRUE(w0.is_black());
+    // An index-matched interface lets everything straight through.
+    auto matched =
+        make("dielectric",
+             R"(<float name="int_ior" value="1.333"/><string name="ext_ior" value="water"/>)");
+    for (float c : {0.9f, 0.1f, -0.4f}) {
+        auto [bs, w] = matched->sample(ctx, at(c), 0.999f, {0.5f, 0.5f});
+        EXPECT_TRUE(bs.sampled_flags & DeltaTransmission);
+        EXPECT_NEAR(bs.wo.x, -at(c).wi.x, 1e-6);
+        EXPECT_NEAR(bs.wo.z, -c, 1e-6);
+        EXPECT_NEAR(w.r, 1, 1e-6);
+    }
+    EXPECT_THROW(make("dielectric", R"(<string name="int_ior" value="glas"/>)"), Error);
+    EXPECT_THROW(make("dielectric", R"(<float name="int_ior" value="-1"/>)"), Error);
+}
