@@ -118,6 +118,8 @@ CompareResult compare(const Estimate &test, const Estimate &ref, const CompareOp
         if (var <= 0) {
             // Exact in both (a light seen directly or in a mirror): equal up to float rounding.
             p = std::abs(d) <= 1e-5 * std::max(1.0, std::abs(double(r.data[i]))) ? 1 : 0;
+            // Not a statistical outcome: a mismatch here is a certain difference.
+            res.exact_mismatches += p == 0;
         } else if (welch && vx > 0 && vr > 0) {
             // Welch's t-test with the Welch-Satterthwaite degrees of freedom.
             double nx = std::max(2.0, double(test.spp)), nr = std::max(2.0, double(ref.spp));
@@ -135,7 +137,7 @@ CompareResult compare(const Estimate &test, const Estimate &ref, const CompareOp
     res.mse = sq / double(n);
     res.relmse = relmse(x, r);
     res.pass_fraction = double(passed) / double(n);
-    res.pixels_ok = res.pass_fraction >= opts.min_pass_fraction;
+    res.pixels_ok = res.pass_fraction >= opts.min_pass_fraction && res.exact_mismatches == 0;
     res.global_p = sum_var > 0 ? two_sided_normal(sum_d / std::sqrt(sum_var))
                                : (std::abs(sum_d) <= 1e-5 * std::max(1.0, sum_r) ? 1.0 : 0.0);
     res.global_ok = res.global_p > opts.alpha;
@@ -146,9 +148,9 @@ CompareResult compare(const Estimate &test, const Estimate &ref, const CompareOp
 
 std::string CompareResult::summary() const {
     return fmt::format("{}: MSE {:.4g}, relMSE {:.4g}, bias {:+.3f}% +- {:.3f}%, pixel test {} "
-                       "({:.2f}% pass), global test {} (p {:.3g})",
+                       "({:.2f}% pass, {} exact mismatches), global test {} (p {:.3g})",
                        passed() ? "PASS" : "FAIL", mse, relmse, 100 * bias, 100 * bias_stderr,
-                       pixels_ok ? "ok" : "FAILED", 100 * pass_fraction,
+                       pixels_ok ? "ok" : "FAILED", 100 * pass_fraction, exact_mismatches,
                        global_ok ? "ok" : "FAILED", global_p);
 }
 

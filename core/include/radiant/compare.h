@@ -38,6 +38,8 @@ struct CompareResult {
     double bias = 0, bias_stderr = 0;
     /// Per-pixel test: fraction of pixel-channels with p above the Šidák-corrected level.
     double pass_fraction = 0;
+    /// Pixel-channels with zero variance in both images that differ: each fails the pixel test.
+    size_t exact_mismatches = 0;
     /// Global test: p-value of the mean difference over its standard error.
     double global_p = 0;
     bool pixels_ok = false, global_ok = false;
