@@ -26,9 +26,12 @@ void bsdf(benchmark::State &state, const std::string &plugin, int op) {
     size_t i = 0;
     for (auto _ : state) {
         const SurfaceInteraction &si = sis[i % sis.size()];
-        if (op == 0) benchmark::DoNotOptimize(b->sample(ctx, si, 0.3f, {0.6f, float(i % 97) / 97}));
-        else if (op == 1) benchmark::DoNotOptimize(b->eval(ctx, si, wos[i % wos.size()]));
-        else benchmark::DoNotOptimize(b->pdf(ctx, si, wos[i % wos.size()]));
+        if (op == 0)
+            benchmark::DoNotOptimize(b->sample(ctx, si, 0.3f, {0.6f, float(i % 97) / 97}));
+        else if (op == 1)
+            benchmark::DoNotOptimize(b->eval(ctx, si, wos[i % wos.size()]));
+        else
+            benchmark::DoNotOptimize(b->pdf(ctx, si, wos[i % wos.size()]));
         ++i;
     }
 }

@@ -34,7 +34,8 @@ Loaded &load(const std::string &name) {
         std::string n;
         if (!(words >> n >> file) || n != name) continue;
         for (std::string kv; words >> kv;)
-            if (kv[0] != '!') opts.defines[kv.substr(0, kv.find('='))] = kv.substr(kv.find('=') + 1);
+            if (kv[0] != '!')
+                opts.defines[kv.substr(0, kv.find('='))] = kv.substr(kv.find('=') + 1);
         break;
     }
     Loaded &l = cache[name];
@@ -58,17 +59,20 @@ void intersect(benchmark::State &state, const std::string &name, bool bounce, bo
     size_t i = 0;
     for (auto _ : state) {
         const Ray &r = rays[i++ % rays.size()];
-        if (shadow) benchmark::DoNotOptimize(l.scene->ray_test(r));
-        else benchmark::DoNotOptimize(l.scene->ray_intersect(r));
+        if (shadow)
+            benchmark::DoNotOptimize(l.scene->ray_test(r));
+        else
+            benchmark::DoNotOptimize(l.scene->ray_intersect(r));
     }
-    state.counters["rays/s"] = benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate);
+    state.counters["rays/s"] =
+        benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate);
 }
 
 } // namespace
 
-#define RADIANT_RAY_BENCH(name, id)                                                             \
-    BENCHMARK_CAPTURE(intersect, id##_camera, name, false, false);                              \
-    BENCHMARK_CAPTURE(intersect, id##_bounce, name, true, false);                               \
+#define RADIANT_RAY_BENCH(name, id)                                                                \
+    BENCHMARK_CAPTURE(intersect, id##_camera, name, false, false);                                 \
+    BENCHMARK_CAPTURE(intersect, id##_bounce, name, true, false);                                  \
     BENCHMARK_CAPTURE(intersect, id##_shadow, name, true, true);
 
 RADIANT_RAY_BENCH("cornell-box", cornell_box)

@@ -12,10 +12,7 @@ public:
         m_flags = EmitterInfinite;
     }
 
-    void set_scene(const Scene &scene) override {
-        m_center = scene.bounding_sphere().center;
-        m_radius = scene.bounding_sphere().radius;
-    }
+    void set_scene(const Scene &scene) override { m_sphere = scene.bounding_sphere(); }
 
     std::pair<DirectionSample, Color> sample_direction(const SurfaceInteraction &ref,
                                                        Point2f u) const override {
@@ -23,7 +20,7 @@ public:
         ds.d = warp::square_to_uniform_sphere(u);
         ds.n = -ds.d;
         ds.dist = Inf;
-        ds.p = ref.p + ds.d * (2 * m_radius + norm(ref.p - m_center));
+        ds.p = ref.p + ds.d * (2 * m_sphere.radius + norm(ref.p - m_sphere.center));
         ds.pdf = warp::square_to_uniform_sphere_pdf();
         return {ds, m_radiance / ds.pdf};
     }
@@ -40,16 +37,18 @@ public:
         Vector3f d = -warp::square_to_uniform_sphere(u1);
         Frame frame(d);
         Point2f disk = warp::square_to_uniform_disk_concentric(u2);
-        Point3f o = m_center - d * m_radius + (frame.s * disk.x + frame.t * disk.y) * m_radius;
-        return {Ray(o, d), m_radiance * (4 * Pi * Pi * m_radius * m_radius)};
+        Point3f o = m_sphere.center - d * m_sphere.radius +
+                    (frame.s * disk.x + frame.t * disk.y) * m_sphere.radius;
+        return {Ray(o, d), m_radiance * (4 * Pi * Pi * m_sphere.radius * m_sphere.radius)};
     }
 
-    float power() const override { return 4 * Pi * Pi * m_radius * m_radius * m_radiance.mean(); }
+    float power() const override {
+        return 4 * Pi * Pi * m_sphere.radius * m_sphere.radius * m_radiance.mean();
+    }
 
 private:
     Color m_radiance;
-    Point3f m_center;
-    float m_radius = 1;
+    BoundingSphere m_sphere;
 };
 
 } // namespace radiant

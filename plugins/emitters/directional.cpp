@@ -24,10 +24,7 @@ public:
         m_flags = EmitterDeltaDirection | EmitterInfinite;
     }
 
-    void set_scene(const Scene &scene) override {
-        m_center = scene.bounding_sphere().center;
-        m_radius = scene.bounding_sphere().radius;
-    }
+    void set_scene(const Scene &scene) override { m_sphere = scene.bounding_sphere(); }
 
     std::pair<DirectionSample, Color> sample_direction(const SurfaceInteraction &ref,
                                                        Point2f) const override {
@@ -35,7 +32,7 @@ public:
         ds.d = -m_direction;
         ds.n = m_direction;
         ds.dist = Inf;
-        ds.p = ref.p + ds.d * (2 * m_radius + norm(ref.p - m_center));
+        ds.p = ref.p + ds.d * (2 * m_sphere.radius + norm(ref.p - m_sphere.center));
         ds.pdf = 1, ds.delta = true;
         return {ds, m_irradiance};
     }
@@ -47,18 +44,19 @@ public:
     std::pair<Ray, Color> sample_ray(Point2f u1, Point2f) const override {
         Frame frame(m_direction);
         Point2f disk = warp::square_to_uniform_disk_concentric(u1);
-        Point3f o =
-            m_center - m_direction * m_radius + (frame.s * disk.x + frame.t * disk.y) * m_radius;
-        return {Ray(o, m_direction), m_irradiance * (Pi * m_radius * m_radius)};
+        Point3f o = m_sphere.center - m_direction * m_sphere.radius +
+                    (frame.s * disk.x + frame.t * disk.y) * m_sphere.radius;
+        return {Ray(o, m_direction), m_irradiance * (Pi * m_sphere.radius * m_sphere.radius)};
     }
 
-    float power() const override { return Pi * m_radius * m_radius * m_irradiance.mean(); }
+    float power() const override {
+        return Pi * m_sphere.radius * m_sphere.radius * m_irradiance.mean();
+    }
 
 private:
     Color m_irradiance;
     Vector3f m_direction;
-    Point3f m_center;
-    float m_radius = 1;
+    BoundingSphere m_sphere;
 };
 
 } // namespace radiant

@@ -45,10 +45,7 @@ public:
         m_flags = EmitterInfinite;
     }
 
-    void set_scene(const Scene &scene) override {
-        m_center = scene.bounding_sphere().center;
-        m_radius = scene.bounding_sphere().radius;
-    }
+    void set_scene(const Scene &scene) override { m_sphere = scene.bounding_sphere(); }
 
     std::pair<DirectionSample, Color> sample_direction(const SurfaceInteraction &ref,
                                                        Point2f u) const override {
@@ -63,7 +60,7 @@ public:
         ds.d = normalize(m_to_world.apply_vector(uv_to_dir(uv)));
         ds.n = -ds.d;
         ds.dist = Inf;
-        ds.p = ref.p + ds.d * (2 * m_radius + norm(ref.p - m_center));
+        ds.p = ref.p + ds.d * (2 * m_sphere.radius + norm(ref.p - m_sphere.center));
         ds.pdf = pdf_uv_dir(uv);
         if (!(ds.pdf > 0)) return {ds, {}};
         return {ds, lookup(uv) / ds.pdf};
@@ -83,20 +80,21 @@ public:
 
     std::pair<Ray, Color> sample_ray(Point2f u1, Point2f u2) const override {
         SurfaceInteraction at;
-        at.p = m_center;
+        at.p = m_sphere.center;
         auto [ds, w] = sample_direction(at, u1);
         if (w.is_black()) return {{}, {}};
         Frame frame(ds.d);
         Point2f disk = warp::square_to_uniform_disk_concentric(u2);
-        Point3f o = m_center + ds.d * m_radius + (frame.s * disk.x + frame.t * disk.y) * m_radius;
-        return {Ray(o, -ds.d), w * (Pi * m_radius * m_radius)};
+        Point3f o = m_sphere.center + ds.d * m_sphere.radius +
+                    (frame.s * disk.x + frame.t * disk.y) * m_sphere.radius;
+        return {Ray(o, -ds.d), w * (Pi * m_sphere.radius * m_sphere.radius)};
     }
 
     float power() const override {
         // Radiance integrated over the sphere of directions, through the bounding disk. The
         // channel mean, as every other emitter's power() and sample_ray's weights use.
         float integral = float(m_mean_sum) * (2 * Pi * Pi) / float(m_w * (m_h - 1));
-        return Pi * m_radius * m_radius * integral;
+        return Pi * m_sphere.radius * m_sphere.radius * integral;
     }
 
 private:
@@ -170,8 +168,7 @@ private:
     /// Sum of the texels' channel means weighted by sin(theta), for power().
     double m_mean_sum = 0;
     Transform m_to_world, m_to_local;
-    Point3f m_center;
-    float m_radius = 1;
+    BoundingSphere m_sphere;
     int m_w = 0, m_h = 0;
 };
 
