@@ -1,8 +1,9 @@
-# Pieces that several BSDFs share: Fresnel terms and IOR tables.
-add_library(radiant-materials STATIC common/fresnel.cpp common/ior.cpp)
+# Pieces that several BSDFs share: Fresnel terms, IOR tables, microfacet distributions.
+add_library(radiant-materials STATIC common/fresnel.cpp common/ior.cpp common/microfacet.cpp)
 target_link_libraries(radiant-materials PUBLIC radiant::core)
 target_include_directories(radiant-materials PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 
 radiant_add_plugin(diffuse SOURCES diffuse.cpp)
 radiant_add_plugin(conductor SOURCES conductor.cpp LIBS radiant-materials)
 radiant_add_plugin(dielectric SOURCES dielectric.cpp LIBS radiant-materials)
+radiant_add_plugin(roughconductor SOURCES roughconductor.cpp LIBS radiant-materials)

@@ -162,3 +162,95 @@ TEST(Dielectric, TotalInternalReflectionGrazingAndIndexMatched) {
     EXPECT_THROW(make("dielectric", R"(<string name="int_ior" value="glas"/>)"), Error);
     EXPECT_THROW(make("dielectric", R"(<float name="int_ior" value="-1"/>)"), Error);
 }
+
+TEST(RoughConductor, SamplingMatchesPdfForEveryDistribution) {
+    const BSDFContext ctx;
+    const char *configs[] = {
+        R"(<float name="alpha" value="0.3"/>)",
+        R"(<string name="distribution" value="ggx"/><float name="alpha" value="0.3"/>)",
+        R"(<string name="distribution" value="ggx"/><float name="alpha_u" value="0.2"/><float name="alpha_v" value="0.6"/>)",
+        R"(<float name="alpha_u" value="0.5"/><float name="alpha_v" value="0.2"/>)",
+        R"(<string name="distribution" value="ggx"/><float name="alpha" value="0.5"/><boolean name="sample_visible" value="false"/>)",
+    };
+    std::vector<float> cosines = {0.95f, 0.7f, 0.45f, 0.25f, 0.1f, std::cos(radians(89))};
+    const double alpha = test::sidak(0.01, int(std::size(configs) * cosines.size()));
+    for (const char *cfg_xml : configs) {
+        auto b = make("roughconductor", cfg_xml);
+        for (float c : cosines) {
+            SurfaceInteraction si = at(c, 0.7f);
+            auto sampler = [&](Point2f s) -> std::optional<Vector3f> {
+                auto [bs, w] = b->sample(ctx, si, 0.5f, s);
+                if (w.is_black()) return std::nullopt;
+                EXPECT_TRUE(finite_nonnegative(w));
+                Color f = b->eval(ctx, si, bs.wo);
+                EXPECT_NEAR(w.g, f.g / b->pdf(ctx, si, bs.wo), 1e-3 * std::max(1.f, w.g));
+                return bs.wo;
+            };
+            auto pdf = [&](Vector3f wo) { return b->pdf(ctx, si, wo); };
+            test::SphereChi2Config cfg;
+            cfg.sample_count = 100000;
+            cfg.sub_grid = 12;
+            auto r = test::sphere_chi2_test(sampler, pdf, cfg);
+            EXPECT_TRUE(r.passes(alpha)) << cfg_xml << " cos " << c << ": " << r.message;
+            // A pdf without its 1/(4 wo.m) Jacobian must fail the same test.
+            auto wrong = [&](Vector3f wo) {
+                Vector3f m = normalize(si.wi + wo);
+                return b->pdf(ctx, si, wo) * 4 * std::max(dot(wo, m), 0.f);
+            };
+            EXPECT_FALSE(test::sphere_chi2_test(sampler, wrong, cfg).passes(alpha)) << cfg_xml;
+        }
+    }
+}
+
+TEST(RoughConductor, EnergyAndTheSmoothLimit) {
+    const BSDFContext ctx;
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<float> u(0, 1);
+    auto albedo = [&](const std::shared_ptr<BSDF> &b, float c) {
+        double sum = 0;
+        const int n = 40000;
+        for (int i = 0; i < n; ++i) {
+            Color w = b->sample(ctx, at(c), 0.5f, {u(rng), u(rng)}).second;
+            EXPECT_TRUE(finite_nonnegative(w));
+            sum += w.g;
+        }
+        return sum / n;
+    };
+    // A white rough mirror only loses energy: single-scattering microfacets drop the light that
+    // would scatter more than once. The loss grows with roughness and towards grazing angles;
+    // at alpha 0.5 GGX's long tail alone sends a fifth of the reflected directions at normal
+    // incidence below the horizon. Bounds (measured values are well inside): alpha 0.1 keeps
+    // > 97% for cos >= 0.6 and > 85% at cos 0.2; alpha 0.5 keeps > 65% for cos >= 0.6.
+    for (const char *d : {"beckmann", "ggx"}) {
+        for (float alpha_value : {0.1f, 0.5f}) {
+            auto b = make(
+                "roughconductor",
+                fmt::format(
+                    R"(<string name="distribution" value="{}"/><float name="alpha" value="{}"/>)",
+                    d, alpha_value));
+            for (float c : {1.f, 0.6f, 0.2f, 0.02f}) {
+                double a = albedo(b, c);
+                EXPECT_LE(a, 1.0 + 5e-3) << d << " " << alpha_value << " " << c;
+                if (alpha_value < 0.2f)
+                    EXPECT_GT(a, c >= 0.6f ? 0.97 : c >= 0.2f ? 0.85 : 0.0) << d << " " << c;
+                if (c >= 0.6f) EXPECT_GT(a, 0.65) << d << " " << alpha_value << " " << c;
+            }
+        }
+    }
+    // alpha -> 1e-4 is the smooth conductor.
+    auto rough = make(
+        "roughconductor",
+        R"(<string name="distribution" value="ggx"/><float name="alpha" value="1e-4"/><string name="material" value="Cu"/>)");
+    auto smooth = make("conductor", R"(<string name="material" value="Cu"/>)");
+    for (float c : {0.9f, 0.4f, 0.1f}) {
+        float f = smooth->sample(ctx, at(c), 0.5f, {0.5f, 0.5f}).second.g;
+        EXPECT_NEAR(albedo(rough, c), f, 2e-3) << c;
+    }
+    // Light from below and exactly grazing light give nothing, and no NaN.
+    auto b = make("roughconductor");
+    EXPECT_TRUE(b->sample(ctx, at(-0.3f), 0.5f, {0.3f, 0.6f}).second.is_black());
+    EXPECT_TRUE(finite_nonnegative(b->sample(ctx, at(0), 0.5f, {0.3f, 0.6f}).second));
+    EXPECT_EQ(b->pdf(ctx, at(0.5f), {0, 0, -1}), 0.f);
+    EXPECT_THROW(make("roughconductor", R"(<string name="distribution" value="phong"/>)"), Error);
+    EXPECT_THROW(make("roughconductor", R"(<float name="alpha" value="0"/>)"), Error);
+}

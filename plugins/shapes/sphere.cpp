@@ -71,7 +71,9 @@ public:
         Normal3f n = normalize(Normal3f(dir));
         si.uv = uv_of(n);
         si.n = m_flip ? -n : n;
-        si.sh_frame = Frame(si.n);
+        // The tangent follows u (the azimuth about the local +Z axis), as Mitsuba's sphere.
+        float lx = dot(n, m_axes[0]), ly = dot(n, m_axes[1]);
+        si.sh_frame = Frame::from_tangent(si.n, m_axes[1] * lx - m_axes[0] * ly);
         si.t = t;
         si.wi = si.to_local(-ray.d);
         si.shape = this;

@@ -113,6 +113,16 @@ struct Frame {
         t = {b, sign + n.y * n.y * a, -n.y};
     }
     Frame(Vector3f s, Vector3f t, Vector3f n) : s(s), t(t), n(n) {}
+    /// A frame around `normal` whose first axis follows the tangent `dp_du` (made orthogonal),
+    /// as Mitsuba orients shading frames; anisotropic BSDFs depend on it. Falls back to the
+    /// branchless frame where the tangent is degenerate.
+    static Frame from_tangent(Vector3f normal, Vector3f dp_du) {
+        Vector3f s = dp_du - normal * dot(normal, dp_du);
+        float len = std::sqrt(dot(s, s));
+        if (!(len > 1e-12f) || !std::isfinite(len)) return Frame(normal);
+        s = s / len;
+        return Frame(s, cross(normal, s), normal);
+    }
     Vector3f to_local(Vector3f v) const { return {dot(v, s), dot(v, t), dot(v, n)}; }
     Vector3f to_world(Vector3f v) const { return s * v.x + t * v.y + n * v.z; }
 };
