@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -82,6 +83,15 @@ Estimate reference(const RefScene &s) {
                          (Root / "scenes/refs" / (s.name + "-var.exr")).string(), 0);
 }
 
+/// The suite compares many scenes; the significance of each comparison is Šidák-corrected over
+/// them, so that the whole suite, not each scene, has a 1% chance of rejecting a correct
+/// renderer. The power checks must reject at the same corrected level.
+CompareOptions suite_options() {
+    CompareOptions opts;
+    opts.alpha = 1 - std::pow(1 - 0.01, 1.0 / double(read_list().size()));
+    return opts;
+}
+
 class Reference : public ::testing::TestWithParam<RefScene> {};
 
 } // namespace
@@ -89,7 +99,7 @@ class Reference : public ::testing::TestWithParam<RefScene> {};
 TEST_P(Reference, PathTracerMatchesMitsuba) {
     const RefScene &s = GetParam();
     Estimate e = render(s);
-    CompareResult r = compare(e, reference(s));
+    CompareResult r = compare(e, reference(s), suite_options());
     EXPECT_TRUE(r.passed()) << s.name << ": " << r.summary();
     std::printf("%s: %s\n", s.name.c_str(), r.summary().c_str());
     // Kept for inspection when a comparison fails.
@@ -107,7 +117,7 @@ TEST_P(Reference, RejectsTwoPercentBias) {
     Estimate e = render(s), ref = reference(s);
     for (size_t i = 0; i < e.mean.data.size(); ++i)
         if (ref.variance_of_mean[i] > 0) e.mean.data[i] *= 1.02f, e.variance_of_mean[i] *= 1.0404f;
-    CompareResult r = compare(e, ref);
+    CompareResult r = compare(e, ref, suite_options());
     EXPECT_FALSE(r.passed()) << s.name << ": " << r.summary();
 }
 
@@ -115,7 +125,8 @@ TEST_P(Reference, RejectsOneBounceLess) {
     const RefScene &s = GetParam();
     ASSERT_TRUE(s.defines.count("max_depth")) << "list.txt must give max_depth for " << s.name;
     int depth = std::stoi(s.defines.at("max_depth"));
-    CompareResult r = compare(render(s, {{"max_depth", std::to_string(depth - 1)}}), reference(s));
+    CompareResult r = compare(render(s, {{"max_depth", std::to_string(depth - 1)}}), reference(s),
+                              suite_options());
     EXPECT_FALSE(r.passed()) << s.name << ": " << r.summary();
 }
 
@@ -125,7 +136,7 @@ TEST_P(Reference, RejectsNextEventEstimationWithoutMis) {
     PluginRegistry::instance().set_search_path({RADIANT_TEST_PLUGINS "/broken"});
     CompareResult r =
         compare(render(s, {}, "<integrator type=\"path\">", "<integrator type=\"path_nomis\">"),
-                reference(s));
+                reference(s), suite_options());
     EXPECT_FALSE(r.passed()) << s.name << ": " << r.summary();
 }
 

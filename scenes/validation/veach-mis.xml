@@ -6,7 +6,7 @@
 <scene version="3.0.0">
     <default name="spp" value="64"/>
     <default name="res" value="64"/>
-    <default name="max_depth" value="3"/>
+    <default name="max_depth" value="2"/>
     <default name="hide_emitters" value="true"/>
 
     <integrator type="path">
