@@ -17,7 +17,8 @@ add_library(radiant-core SHARED
   src/shape.cpp
   src/spectrum.cpp
   src/transform.cpp
-  src/warp.cpp)
+  src/warp.cpp
+  src/xml_values.cpp)
 add_library(radiant::core ALIAS radiant-core)
 target_include_directories(radiant-core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_compile_definitions(radiant-core PUBLIC RADIANT_VERSION="${PROJECT_VERSION}")

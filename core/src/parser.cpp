@@ -2,7 +2,7 @@
 #include "radiant/bsdf.h"
 #include "radiant/logging.h"
 #include "radiant/plugin.h"
-#include "spectrum.h"
+#include "xml_values.h"
 
 #include <pugixml.hpp>
 
@@ -17,25 +17,9 @@ namespace radiant {
 
 namespace {
 
-struct File {
-    std::string name;
-    fs::path dir;
-    std::vector<size_t> line_starts;
-    pugi::xml_document doc;
+using namespace xml;
 
-    SourceLocation loc(size_t offset) const {
-        auto it = std::upper_bound(line_starts.begin(), line_starts.end(), offset);
-        size_t line = size_t(it - line_starts.begin());
-        return {name, int(line), int(offset - line_starts[line - 1] + 1)};
-    }
-    SourceLocation loc(pugi::xml_node n) const {
-        // offset_debug points at the element name; report the '<' before it.
-        ptrdiff_t off = n.offset_debug();
-        return loc(size_t(off > 0 ? off - 1 : 0));
-    }
-};
-
-class Parser {
+class Parser : public xml::AttrReader {
 public:
     explicit Parser(const ParserOptions &opts) : m_opts(opts) {
         for (auto &[k, v] : opts.defines) m_params[k] = v;
@@ -71,19 +55,9 @@ private:
         return *m_files.back();
     }
 
-    void check_attributes(const File &f, pugi::xml_node n,
-                          std::initializer_list<const char *> allowed) {
-        for (pugi::xml_attribute a : n.attributes()) {
-            bool ok = false;
-            for (const char *name : allowed) ok |= std::string(a.name()) == name;
-            if (!ok)
-                throw Error(fmt::format("<{}> has no attribute '{}'", n.name(), a.name()),
-                            f.loc(n));
-        }
-    }
-
     /// An attribute with $name parameters substituted.
-    std::string attr(const File &f, pugi::xml_node n, const char *name, bool required = true) {
+    std::string operator()(const File &f, pugi::xml_node n, const char *name,
+                           bool required = true) const override {
         pugi::xml_attribute a = n.attribute(name);
         if (!a) {
             if (required)
@@ -111,134 +85,6 @@ private:
         return out;
     }
 
-    std::vector<double> numbers(const File &f, pugi::xml_node n, const std::string &s) {
-        std::vector<double> v;
-        const char *p = s.data(), *end = s.data() + s.size();
-        while (p < end) {
-            while (p < end && (std::isspace((unsigned char)*p) || *p == ',')) ++p;
-            if (p == end) break;
-            double x;
-            auto [q, ec] = std::from_chars(p, end, x);
-            if (ec != std::errc() || (q < end && !std::isspace((unsigned char)*q) && *q != ','))
-                throw Error(fmt::format("'{}' is not a list of numbers", s), f.loc(n));
-            v.push_back(x);
-            p = q;
-        }
-        return v;
-    }
-
-    Vector3f vec3(const File &f, pugi::xml_node n, float def) {
-        if (n.attribute("value")) {
-            auto v = numbers(f, n, attr(f, n, "value"));
-            if (v.size() == 1) return Vector3f(float(v[0]));
-            if (v.size() != 3)
-                throw Error(fmt::format("<{}> needs 1 or 3 values, got {}", n.name(), v.size()),
-                            f.loc(n));
-            return {float(v[0]), float(v[1]), float(v[2])};
-        }
-        Vector3f r(def);
-        const char *axes[] = {"x", "y", "z"};
-        for (int i = 0; i < 3; ++i)
-            if (n.attribute(axes[i])) {
-                auto v = numbers(f, n, attr(f, n, axes[i]));
-                if (v.size() != 1) throw Error("expected one number", f.loc(n));
-                r[i] = float(v[0]);
-            }
-        return r;
-    }
-
-    Transform parse_transform(const File &f, pugi::xml_node node) {
-        Transform t;
-        for (pugi::xml_node c : node.children()) {
-            if (c.type() != pugi::node_element) continue;
-            std::string tag = c.name();
-            Transform op;
-            if (tag == "translate") {
-                check_attributes(f, c, {"value", "x", "y", "z"});
-                op = Transform::translate(vec3(f, c, 0));
-            } else if (tag == "scale") {
-                check_attributes(f, c, {"value", "x", "y", "z"});
-                op = Transform::scale(vec3(f, c, 1));
-            } else if (tag == "rotate") {
-                check_attributes(f, c, {"value", "x", "y", "z", "angle"});
-                auto angle = numbers(f, c, attr(f, c, "angle"));
-                if (angle.size() != 1) throw Error("rotate needs one angle", f.loc(c));
-                try {
-                    op = Transform::rotate(vec3(f, c, 0), float(angle[0]));
-                } catch (const Error &e) {
-                    throw Error(e.message(), f.loc(c));
-                }
-            } else if (tag == "matrix") {
-                check_attributes(f, c, {"value"});
-                auto v = numbers(f, c, attr(f, c, "value"));
-                if (v.size() != 16 && v.size() != 9)
-                    throw Error(fmt::format("matrix needs 16 or 9 values, got {}", v.size()),
-                                f.loc(c));
-                Matrix4 m = Matrix4::identity();
-                int n = v.size() == 16 ? 4 : 3;
-                for (int i = 0; i < n; ++i)
-                    for (int j = 0; j < n; ++j) m.m[i][j] = v[i * n + j];
-                try {
-                    op = Transform(m);
-                } catch (const Error &e) {
-                    throw Error(e.message(), f.loc(c));
-                }
-            } else if (tag == "lookat") {
-                check_attributes(f, c, {"origin", "target", "up"});
-                auto vec = [&](const char *a, bool req) -> Vector3f {
-                    if (!req && !c.attribute(a)) return {0, 1, 0};
-                    auto v = numbers(f, c, attr(f, c, a));
-                    if (v.size() != 3) throw Error(fmt::format("'{}' needs 3 values", a), f.loc(c));
-                    return {float(v[0]), float(v[1]), float(v[2])};
-                };
-                try {
-                    op = Transform::look_at(vec("origin", true), vec("target", true),
-                                            vec("up", false));
-                } catch (const Error &e) {
-                    throw Error(e.message(), f.loc(c));
-                }
-            } else {
-                throw Error(fmt::format("<{}> is not a transform operation", tag), f.loc(c));
-            }
-            t = op * t;
-        }
-        return t;
-    }
-
-    Color parse_spectrum(const File &f, pugi::xml_node n) {
-        if (n.attribute("filename")) throw Error("spectrum files are not supported yet", f.loc(n));
-        std::string s = attr(f, n, "value");
-        if (s.find(':') == std::string::npos) {
-            auto v = numbers(f, n, s);
-            if (v.size() != 1) throw Error("a uniform spectrum takes one value", f.loc(n));
-            return Color(float(v[0]));
-        }
-        std::vector<float> wl, val;
-        std::string item;
-        std::stringstream ss(s);
-        while (std::getline(ss, item, ',')) {
-            size_t colon = item.find(':');
-            if (colon == std::string::npos)
-                throw Error(fmt::format("'{}' is not wavelength:value", item), f.loc(n));
-            auto a = numbers(f, n, item.substr(0, colon)),
-                 b = numbers(f, n, item.substr(colon + 1));
-            if (a.size() != 1 || b.size() != 1)
-                throw Error(fmt::format("'{}' is not wavelength:value", item), f.loc(n));
-            if (!wl.empty() && a[0] <= wl.back())
-                throw Error("spectrum wavelengths must increase", f.loc(n));
-            wl.push_back(float(a[0])), val.push_back(float(b[0]));
-        }
-        if (wl.size() < 2) throw Error("a spectrum needs at least two wavelengths", f.loc(n));
-        Color c = spectrum_to_rgb(wl, val);
-        // Outside the sRGB gamut some components go negative; Mitsuba clamps them too.
-        if (c.r < 0 || c.g < 0 || c.b < 0) {
-            warn("{}: spectrum is outside the sRGB gamut, negative components clamped to 0",
-                 f.loc(n).str());
-            for (int k = 0; k < 3; ++k) c[k] = std::max(c[k], 0.f);
-        }
-        return c;
-    }
-
     fs::path resolve(const std::string &file) {
         fs::path p(file);
         if (p.is_absolute()) return p;
@@ -252,7 +98,7 @@ private:
         std::string tag = n.name();
         Property p;
         p.loc = f.loc(n);
-        auto value = [&] { return attr(f, n, "value"); };
+        auto value = [&] { return (*this)(f, n, "value"); };
         auto one_number = [&] {
             auto v = numbers(f, n, value());
             if (v.size() != 1) throw Error(fmt::format("<{}> takes one number", tag), p.loc);
@@ -278,33 +124,33 @@ private:
         } else if (tag == "string") {
             check_attributes(f, n, {"name", "value"});
             std::string s = value();
-            if (attr(f, n, "name") == "filename") s = resolve(s).string();
+            if ((*this)(f, n, "name") == "filename") s = resolve(s).string();
             p.type = PropertyType::String, p.value = s;
         } else if (tag == "point" || tag == "vector") {
             check_attributes(f, n, {"name", "value", "x", "y", "z"});
             p.type = tag == "point" ? PropertyType::Point : PropertyType::Vector;
-            p.value = vec3(f, n, 0);
+            p.value = vec3(f, n, 0, *this);
         } else if (tag == "rgb") {
             check_attributes(f, n, {"name", "value"});
-            Vector3f v = vec3(f, n, 0);
+            Vector3f v = vec3(f, n, 0, *this);
             p.type = PropertyType::Color, p.value = Color(v.x, v.y, v.z);
         } else if (tag == "spectrum") {
             check_attributes(f, n, {"name", "value", "filename"});
-            p.type = PropertyType::Color, p.value = parse_spectrum(f, n);
+            p.type = PropertyType::Color, p.value = parse_spectrum(f, n, *this);
         } else if (tag == "transform") {
             check_attributes(f, n, {"name"});
-            p.type = PropertyType::Transform, p.value = parse_transform(f, n);
+            p.type = PropertyType::Transform, p.value = parse_transform(f, n, *this);
         } else {
             return false;
         }
-        p.name = attr(f, n, "name");
+        p.name = (*this)(f, n, "name");
         props.set(std::move(p));
         return true;
     }
 
     ObjectPtr parse_object(const File &f, pugi::xml_node n, PluginKind kind) {
         check_attributes(f, n, {"type", "id", "name"});
-        std::string type = attr(f, n, "type"), id = attr(f, n, "id", false);
+        std::string type = (*this)(f, n, "type"), id = (*this)(f, n, "id", false);
         bool replace =
             kind == PluginKind::Integrator && !m_opts.integrator.empty() && m_integrator_depth == 0;
         if (replace) type = m_opts.integrator;
@@ -338,13 +184,13 @@ private:
             PluginKind kind;
             if (tag == "ref") {
                 check_attributes(f, c, {"id", "name"});
-                std::string id = attr(f, c, "id");
+                std::string id = (*this)(f, c, "id");
                 auto it = m_ids.find(id);
                 if (it == m_ids.end())
                     throw Error(fmt::format("<ref> to unknown id '{}'", id), f.loc(c));
-                props.set_object(attr(f, c, "name", false), it->second, f.loc(c));
+                props.set_object((*this)(f, c, "name", false), it->second, f.loc(c));
             } else if (kind_from_tag(tag, kind)) {
-                props.set_object(attr(f, c, "name", false), parse_object(f, c, kind), f.loc(c));
+                props.set_object((*this)(f, c, "name", false), parse_object(f, c, kind), f.loc(c));
             } else {
                 throw Error(fmt::format("unknown element <{}>", tag), f.loc(c));
             }
@@ -358,15 +204,15 @@ private:
             PluginKind kind;
             if (tag == "default") {
                 check_attributes(f, c, {"name", "value"});
-                std::string name = attr(f, c, "name");
-                if (!m_params.count(name)) m_params[name] = attr(f, c, "value");
+                std::string name = (*this)(f, c, "name");
+                if (!m_params.count(name)) m_params[name] = (*this)(f, c, "value");
             } else if (tag == "path") {
                 check_attributes(f, c, {"value"});
-                fs::path p = attr(f, c, "value");
+                fs::path p = (*this)(f, c, "value");
                 m_search.push_back(p.is_absolute() ? p : f.dir / p);
             } else if (tag == "include") {
                 check_attributes(f, c, {"filename"});
-                fs::path file = resolve(attr(f, c, "filename"));
+                fs::path file = resolve((*this)(f, c, "filename"));
                 std::ifstream in(file, std::ios::binary);
                 if (!in)
                     throw Error(fmt::format("cannot read included file '{}'", file.string()),
