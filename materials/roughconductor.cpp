@@ -33,17 +33,7 @@ public:
         m_distr.emplace(dist == "ggx" ? MicrofacetDistribution::Type::GGX
                                       : MicrofacetDistribution::Type::Beckmann,
                         au, av, props.get_bool("sample_visible", true));
-        if (props.has("eta") || props.has("k")) {
-            if (props.has("material"))
-                throw props.error("material", "give either material or eta and k, not both");
-            m_eta = props.get_color("eta", Color(0.f));
-            m_k = props.get_color("k", Color(1.f));
-        } else {
-            std::string material = props.get_string("material", "none");
-            if (!conductor_ior(material, m_eta, m_k))
-                throw props.error("material", fmt::format("unknown conductor '{}' (one of: {})",
-                                                          material, conductor_names()));
-        }
+        read_conductor_ior(props, m_eta, m_k);
         m_specular = props.get_texture("specular_reflectance", Color(1.f));
         m_flags = GlossyReflection;
     }

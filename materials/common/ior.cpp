@@ -82,16 +82,24 @@ float read_ior(const Properties &props, const std::string &name, const std::stri
                                         value, names));
 }
 
-bool conductor_ior(const std::string &material, Color &eta, Color &k) {
+void read_conductor_ior(const Properties &props, Color &eta, Color &k) {
+    if (props.has("eta") || props.has("k")) {
+        if (props.has("material"))
+            throw props.error("material", "give either material or eta and k, not both");
+        eta = props.get_color("eta", Color(0.f));
+        k = props.get_color("k", Color(1.f));
+        return;
+    }
+    std::string material = props.get_string("material", "none");
     for (const Metal &m : Metals)
-        if (material == m.name) return eta = m.eta, k = m.k, true;
-    return false;
-}
-
-std::string conductor_names() {
+        if (material == m.name) {
+            eta = m.eta, k = m.k;
+            return;
+        }
     std::string names;
     for (const Metal &m : Metals) names += (names.empty() ? "" : ", ") + std::string(m.name);
-    return names;
+    throw props.error("material",
+                      fmt::format("unknown conductor '{}' (one of: {})", material, names));
 }
 
 } // namespace radiant

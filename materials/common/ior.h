@@ -12,10 +12,9 @@ namespace radiant {
 /// names for an unknown one.
 float read_ior(const Properties &props, const std::string &name, const std::string &def);
 
-/// RGB complex IOR (eta, k) of a named conductor ("Au", "Cu", ..., "none" for a perfect mirror),
-/// as Mitsuba 3's RGB variants reduce its measured spectra. Returns false for an unknown name.
-bool conductor_ior(const std::string &material, Color &eta, Color &k);
-/// The conductor names, for error messages.
-std::string conductor_names();
+/// The complex IOR of a conductor BSDF: `material` (Mitsuba's named metals, default "none", a
+/// perfect mirror) or explicit `eta` and `k`, as Mitsuba's RGB variants reduce its measured
+/// spectra. Throws for an unknown name or when both forms are given.
+void read_conductor_ior(const Properties &props, Color &eta, Color &k);
 
 } // namespace radiant
