@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 
 using namespace radiant;
@@ -45,6 +46,12 @@ TEST(Moment, VariancePredictsSpreadAcrossSeeds) {
     // per-sample estimate from m2 is biased low by (spp - 1) / spp.
     predicted *= double(spp) / (spp - 1);
     EXPECT_NEAR(predicted / observed, 1.0, 0.15) << predicted << " vs " << observed;
+    // The same bound rejects a variance 30% off, and one that forgets to subtract mean^2.
+    EXPECT_GT(std::abs(1.3 * predicted / observed - 1.0), 0.15);
+    double without_mean = 0;
+    for (size_t i = 0; i < sum.size(); ++i) without_mean += sum2[i] / seeds / spp;
+    without_mean *= double(spp) / (spp - 1);
+    EXPECT_GT(std::abs((predicted + without_mean) / observed - 1.0), 0.15);
 }
 
 TEST(Moment, ProgramWritesMeanAndSecondMomentChannels) {
