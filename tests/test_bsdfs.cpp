@@ -171,6 +171,7 @@ TEST(RoughConductor, SamplingMatchesPdfForEveryDistribution) {
         R"(<string name="distribution" value="ggx"/><float name="alpha_u" value="0.2"/><float name="alpha_v" value="0.6"/>)",
         R"(<float name="alpha_u" value="0.5"/><float name="alpha_v" value="0.2"/>)",
         R"(<string name="distribution" value="ggx"/><float name="alpha" value="0.5"/><boolean name="sample_visible" value="false"/>)",
+        R"(<float name="alpha" value="0.4"/><boolean name="sample_visible" value="false"/>)",
     };
     std::vector<float> cosines = {0.95f, 0.7f, 0.45f, 0.25f, 0.1f, std::cos(radians(89))};
     const double alpha = test::sidak(0.01, int(std::size(configs) * cosines.size()));

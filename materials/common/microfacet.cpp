@@ -1,8 +1,67 @@
 #include "microfacet.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace radiant {
+
+namespace {
+
+constexpr float InvSqrtPi = 0.56418958354775628695f;
+
+/// Inverse error function: Winitzki's approximation refined by Newton steps on std::erf.
+float erfinv(float y) {
+    y = std::clamp(y, -0.99999994f, 0.99999994f);
+    double a = 0.147, l = std::log(1 - double(y) * y);
+    double t = 2 / (Pi * a) + l / 2;
+    double x = std::copysign(std::sqrt(std::sqrt(t * t - l / a) - t), double(y));
+    for (int i = 0; i < 3; ++i) {
+        double d = 2 * InvSqrtPi * std::exp(-x * x);
+        if (!(d > 0)) break;
+        x -= (std::erf(x) - y) / d;
+    }
+    return float(x);
+}
+
+/// Exact Smith shadowing of the unit-roughness Beckmann distribution for a direction at
+/// cot(theta) = a; the visible-normal pdf must use it to match the sampling routine.
+float beckmann_g1_exact(float a) {
+    if (a > 6) return 1;
+    float lambda = 0.5f * (std::erf(a) - 1) + std::exp(-a * a) * InvSqrtPi / (2 * a);
+    return 1 / (1 + lambda);
+}
+
+/// Slopes of a visible normal of the unit-roughness Beckmann distribution seen at
+/// `cos_theta` (Jakob 2014, after Heitz and d'Eon 2014): the x slope by inverting its CDF with
+/// Newton steps safeguarded by bisection, the y slope from a Gaussian.
+Point2f beckmann_visible_slopes(float cos_theta, Point2f u) {
+    if (cos_theta > 0.99999f) {
+        float r = std::sqrt(-std::log1p(-u.x)), phi = 2 * Pi * u.y;
+        return {r * std::cos(phi), r * std::sin(phi)};
+    }
+    float sin_theta = safe_sqrt(1 - cos_theta * cos_theta), tan_theta = sin_theta / cos_theta;
+    float cot = 1 / tan_theta;
+    float a = -1, c = std::erf(cot);
+    float ux = std::max(u.x, 1e-6f);
+    float theta = std::acos(cos_theta);
+    float fit = 1 + theta * (-0.876f + theta * (0.4265f - 0.0594f * theta));
+    float b = c - (1 + c) * std::pow(1 - ux, fit);
+    float norm = 1 / (1 + c + InvSqrtPi * tan_theta * std::exp(-cot * cot));
+    for (int i = 0; i < 20; ++i) {
+        if (!(b >= a && b <= c)) b = 0.5f * (a + c);
+        float x = erfinv(b);
+        float value = norm * (1 + b + InvSqrtPi * tan_theta * std::exp(-x * x)) - ux;
+        if (std::abs(value) < 1e-6f) break;
+        if (value > 0)
+            c = b;
+        else
+            a = b;
+        b -= value / (norm * (1 - x * tan_theta));
+    }
+    return {erfinv(b), erfinv(2 * std::max(u.y, 1e-6f) - 1)};
+}
+
+} // namespace
 
 float MicrofacetDistribution::D(Vector3f m) const {
     if (m.z <= 0) return 0;
@@ -31,19 +90,27 @@ float MicrofacetDistribution::G1(Vector3f v, Vector3f m) const {
 }
 
 Vector3f MicrofacetDistribution::sample(Vector3f wi, Point2f u) const {
-    if (m_type == Type::GGX && m_visible) {
-        // Stretch the view direction to the unit-roughness configuration, sample the projected
-        // hemisphere there, and unstretch (Heitz 2018).
+    if (m_visible) {
+        // Stretch the view direction to the unit-roughness configuration, sample a visible
+        // normal there, and unstretch.
         Vector3f vh = normalize(Vector3f(m_ax * wi.x, m_ay * wi.y, wi.z));
-        float len2 = vh.x * vh.x + vh.y * vh.y;
-        Vector3f t1 = len2 > 0 ? Vector3f(-vh.y, vh.x, 0) / std::sqrt(len2) : Vector3f(1, 0, 0);
-        Vector3f t2 = cross(vh, t1);
-        float r = std::sqrt(u.x), phi = 2 * Pi * u.y;
-        float p1 = r * std::cos(phi), p2 = r * std::sin(phi);
-        float s = 0.5f * (1 + vh.z);
-        p2 = (1 - s) * safe_sqrt(1 - p1 * p1) + s * p2;
-        Vector3f nh = t1 * p1 + t2 * p2 + vh * safe_sqrt(1 - p1 * p1 - p2 * p2);
-        return normalize(Vector3f(m_ax * nh.x, m_ay * nh.y, std::max(nh.z, 1e-7f)));
+        if (m_type == Type::GGX) {
+            // Heitz 2018: a point on the projected hemisphere.
+            float len2 = vh.x * vh.x + vh.y * vh.y;
+            Vector3f t1 = len2 > 0 ? Vector3f(-vh.y, vh.x, 0) / std::sqrt(len2) : Vector3f(1, 0, 0);
+            Vector3f t2 = cross(vh, t1);
+            float r = std::sqrt(u.x), phi = 2 * Pi * u.y;
+            float p1 = r * std::cos(phi), p2 = r * std::sin(phi);
+            float s = 0.5f * (1 + vh.z);
+            p2 = (1 - s) * safe_sqrt(1 - p1 * p1) + s * p2;
+            Vector3f nh = t1 * p1 + t2 * p2 + vh * safe_sqrt(1 - p1 * p1 - p2 * p2);
+            return normalize(Vector3f(m_ax * nh.x, m_ay * nh.y, std::max(nh.z, 1e-7f)));
+        }
+        Point2f slope = beckmann_visible_slopes(vh.z, u);
+        float len = std::sqrt(vh.x * vh.x + vh.y * vh.y);
+        float c = len > 0 ? vh.x / len : 1, s = len > 0 ? vh.y / len : 0;
+        float sx = m_ax * (c * slope.x - s * slope.y), sy = m_ay * (s * slope.x + c * slope.y);
+        return normalize(Vector3f(-sx, -sy, 1));
     }
     // D(m) cos(theta_m): azimuth from the elliptical footprint, then the slope's radius.
     float phi = std::atan2(m_ay * std::sin(2 * Pi * u.y), m_ax * std::cos(2 * Pi * u.y));
@@ -55,9 +122,15 @@ Vector3f MicrofacetDistribution::sample(Vector3f wi, Point2f u) const {
 }
 
 float MicrofacetDistribution::pdf(Vector3f wi, Vector3f m) const {
-    if (m_type == Type::GGX && m_visible) {
-        if (wi.z <= 0) return 0;
-        return G1(wi, m) * std::max(dot(wi, m), 0.f) * D(m) / wi.z;
+    if (m_visible) {
+        if (wi.z <= 0 || dot(wi, m) <= 0) return 0;
+        float g1 = G1(wi, m);
+        if (m_type == Type::Beckmann) {
+            // The sampling routine draws exactly D_wi; its normalization needs the exact G1.
+            float xy = (m_ax * wi.x) * (m_ax * wi.x) + (m_ay * wi.y) * (m_ay * wi.y);
+            g1 = xy > 0 ? beckmann_g1_exact(wi.z / std::sqrt(xy)) : 1.f;
+        }
+        return g1 * dot(wi, m) * D(m) / wi.z;
     }
     return D(m) * std::max(m.z, 0.f);
 }

@@ -20,8 +20,8 @@ public:
     /// Separable shadowing-masking G1(wi) G1(wo).
     float G(Vector3f wi, Vector3f wo, Vector3f m) const { return G1(wi, m) * G1(wo, m); }
 
-    /// Samples a microfacet normal seen from `wi`: the distribution of visible normals
-    /// (Heitz 2018) for GGX with sample_visible; otherwise D(m) cos(theta_m).
+    /// Samples a microfacet normal seen from `wi`: with sample_visible the distribution of
+    /// visible normals (GGX: Heitz 2018; Beckmann: Jakob 2014), otherwise D(m) cos(theta_m).
     Vector3f sample(Vector3f wi, Point2f u) const;
     /// Density of `sample` producing `m` (per unit solid angle of m).
     float pdf(Vector3f wi, Vector3f m) const;
