@@ -86,9 +86,12 @@ Estimate reference(const RefScene &s) {
 /// The suite compares many scenes; the significance of each comparison is Šidák-corrected over
 /// them, so that the whole suite, not each scene, has a 1% chance of rejecting a correct
 /// renderer. The power checks must reject at the same corrected level.
-CompareOptions suite_options() {
-    CompareOptions opts;
-    opts.alpha = 1 - std::pow(1 - 0.01, 1.0 / double(read_list().size()));
+const CompareOptions &suite_options() {
+    static const CompareOptions opts = [] {
+        CompareOptions o;
+        o.alpha = 1 - std::pow(1 - 0.01, 1.0 / double(read_list().size()));
+        return o;
+    }();
     return opts;
 }
 

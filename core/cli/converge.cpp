@@ -5,6 +5,7 @@
 
 #include <fmt/ranges.h>
 
+#include <chrono>
 #include <cstdlib>
 #include <fstream>
 
@@ -59,8 +60,12 @@ int converge(const ConvergeArgs &args) {
             sampler.set_seed(1000 * k + step + 1);
             RenderOptions ro;
             ro.threads = args.threads;
+            // A preprocess (photon maps, radiosity) depends on the seed and is part of the cost.
+            auto start = std::chrono::steady_clock::now();
             scene.integrator().preprocess(scene);
             RenderStats stats = scene.integrator().render(scene, ro);
+            stats.seconds =
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
             Image img = scene.sensor().film().develop();
             if (img.width != ref.mean.width || img.height != ref.mean.height)
                 throw Error(fmt::format("the render is {}x{} but the reference {}x{}", img.width,
