@@ -16,6 +16,7 @@ add_library(radiant-core SHARED
   src/sensor.cpp
   src/shape.cpp
   src/spectrum.cpp
+  src/texture.cpp
   src/transform.cpp
   src/warp.cpp
   src/xml_values.cpp)

@@ -158,3 +158,22 @@ end_header
         EXPECT_NE(std::string(e.what()).find("cannot load mesh"), std::string::npos) << e.what();
     }
 }
+
+TEST(Shapes, TangentsAreTheDerivativesOfPositionInUv) {
+    for (const char *type : {"rectangle", "cube", "sphere", "disk"}) {
+        std::string xml = fmt::format("<shape type=\"{}\">{}</shape>", type, Transformed);
+        Point3f o(0.5f + 0.3f, -1 + 0.2f, 5);
+        SurfaceInteraction a = hit(xml, o, {0, 0, -1});
+        ASSERT_TRUE(a.is_valid()) << type;
+        // The shading frame's first axis follows dp/du (Mitsuba's convention).
+        Vector3f s = normalize(a.dp_du - a.sh_frame.n * dot(a.sh_frame.n, a.dp_du));
+        EXPECT_NEAR(dot(s, a.sh_frame.s), 1, 1e-5) << type;
+        for (Vector3f step : {Vector3f(1e-3f, 0, 0), Vector3f(0, 1e-3f, 0)}) {
+            SurfaceInteraction b = hit(xml, o + step, {0, 0, -1});
+            ASSERT_TRUE(b.is_valid()) << type;
+            Vector3f predicted = a.dp_du * (b.uv.x - a.uv.x) + a.dp_dv * (b.uv.y - a.uv.y);
+            Vector3f actual = b.p - a.p;
+            EXPECT_LT(norm(predicted - actual), 0.02f * norm(actual)) << type;
+        }
+    }
+}

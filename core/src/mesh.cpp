@@ -55,6 +55,25 @@ void Mesh::set_geometry(TriangleMesh mesh, const Transform &to_world, bool flip_
     m_area = m_area_distr.sum();
 }
 
+namespace {
+
+/// dp/du and dp/dv of a triangle from its edges and their uv differences; a frame about `n`
+/// where the uvs are degenerate (collinear or repeated).
+void tangents_from_uv(Vector3f e1, Vector3f e2, Point2f d1, Point2f d2, Normal3f n, Vector3f &dp_du,
+                      Vector3f &dp_dv) {
+    float det = d1.x * d2.y - d1.y * d2.x;
+    if (std::abs(det) > 1e-12f && std::isfinite(det)) {
+        float inv = 1 / det;
+        dp_du = (e1 * d2.y - e2 * d1.y) * inv;
+        dp_dv = (e2 * d1.x - e1 * d2.x) * inv;
+        if (std::isfinite(dp_du.x + dp_du.y + dp_du.z + dp_dv.x + dp_dv.y + dp_dv.z)) return;
+    }
+    Frame f(n);
+    dp_du = f.s, dp_dv = f.t;
+}
+
+} // namespace
+
 SurfaceInteraction Mesh::compute_surface_interaction(const Ray &ray, float t, uint32_t prim,
                                                      Point2f uv) const {
     const uint32_t *idx = &m_indices[3 * prim];
@@ -78,11 +97,17 @@ SurfaceInteraction Mesh::compute_surface_interaction(const Ray &ray, float t, ui
         if (len > 0) ns = interp / len;
         if (m_flip) ns = -ns;
     }
-    si.sh_frame = Frame(ns);
-    if (!m_uvs.empty())
-        si.uv = m_uvs[idx[0]] * b0 + m_uvs[idx[1]] * b1 + m_uvs[idx[2]] * b2;
-    else
+    if (!m_uvs.empty()) {
+        Point2f t0 = m_uvs[idx[0]], t1 = m_uvs[idx[1]], t2 = m_uvs[idx[2]];
+        si.uv = t0 * b0 + t1 * b1 + t2 * b2;
+        tangents_from_uv(p1 - p0, p2 - p0, t1 - t0, t2 - t0, n, si.dp_du, si.dp_dv);
+    } else {
+        // Mitsuba's choice without uvs: uv are the barycentrics, tangents any frame about n.
         si.uv = {b1, b2};
+        Frame f(n);
+        si.dp_du = f.s, si.dp_dv = f.t;
+    }
+    si.sh_frame = Frame::from_tangent(ns, si.dp_du);
     si.prim_index = prim;
     si.shape = this;
     si.wi = si.to_local(-ray.d);

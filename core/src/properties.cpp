@@ -110,6 +110,13 @@ std::shared_ptr<Texture> Properties::get_texture(const std::string &name,
     return std::make_shared<ConstantTexture>(get_color(name, def));
 }
 
+std::shared_ptr<Texture> Properties::get_float_texture(const std::string &name,
+                                                       std::optional<float> def) const {
+    const Property *p = find(name);
+    if (p && p->type == PropertyType::Object) return get_texture(name);
+    return std::make_shared<ConstantTexture>(Color(get_float(name, def)));
+}
+
 std::vector<ObjectPtr> Properties::take_objects(PluginKind kind) const {
     std::vector<ObjectPtr> out;
     for (const Property &p : m_entries) {

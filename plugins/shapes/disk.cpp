@@ -62,8 +62,13 @@ public:
         si.p = world_point(local);
         si.p_error = Vector3f(gamma_bound(5) * max_component(abs(si.p)));
         si.n = m_n;
-        si.sh_frame = Frame(m_n);
         si.uv = uv_of(local);
+        // Mitsuba's tangents of the polar parameterization: dp/du radial, dp/dv azimuthal.
+        float phi = 2 * Pi * si.uv.y;
+        Vector3d du = apply_vector(m_to_world, {std::cos(phi), std::sin(phi), 0});
+        Vector3d dv = apply_vector(m_to_world, {-local.y, local.x, 0}) * (2 * M_PI);
+        si.dp_du = Vector3f(du), si.dp_dv = Vector3f(dv);
+        si.sh_frame = Frame::from_tangent(m_n, si.dp_du);
         si.t = t;
         si.wi = si.to_local(-ray.d);
         si.shape = this;

@@ -71,9 +71,13 @@ public:
         Normal3f n = normalize(Normal3f(dir));
         si.uv = uv_of(n);
         si.n = m_flip ? -n : n;
-        // The tangent follows u (the azimuth about the local +Z axis), as Mitsuba's sphere.
-        float lx = dot(n, m_axes[0]), ly = dot(n, m_axes[1]);
-        si.sh_frame = Frame::from_tangent(si.n, m_axes[1] * lx - m_axes[0] * ly);
+        // Mitsuba's tangents: dp/du along the azimuth, dp/dv towards the -Z pole.
+        float lx = dot(n, m_axes[0]), ly = dot(n, m_axes[1]), lz = dot(n, m_axes[2]);
+        float r = float(m_radius), rho = std::hypot(lx, ly);
+        si.dp_du = (m_axes[1] * lx - m_axes[0] * ly) * (2 * Pi * r);
+        Vector3f radial = rho > 0 ? (m_axes[0] * lx + m_axes[1] * ly) / rho : m_axes[0];
+        si.dp_dv = (radial * lz - m_axes[2] * rho) * (Pi * r);
+        si.sh_frame = Frame::from_tangent(si.n, si.dp_du);
         si.t = t;
         si.wi = si.to_local(-ray.d);
         si.shape = this;

@@ -61,6 +61,19 @@ public:
 
     Color mean() const override { return m_mean; }
 
+    /// The exact derivative of the bilinear (or, for nearest, piecewise constant) lookup.
+    Vector2f eval_1_grad(const SurfaceInteraction &si) const override {
+        if (m_nearest) return {0, 0};
+        float x = si.uv.x * m_w - 0.5f, y = si.uv.y * m_h - 0.5f;
+        int x0 = int(std::floor(x)), y0 = int(std::floor(y));
+        float fx = x - x0, fy = y - y0;
+        float v00 = texel(x0, y0).luminance(), v10 = texel(x0 + 1, y0).luminance();
+        float v01 = texel(x0, y0 + 1).luminance(), v11 = texel(x0 + 1, y0 + 1).luminance();
+        float du = ((v10 - v00) * (1 - fy) + (v11 - v01) * fy) * m_w;
+        float dv = ((v01 - v00) * (1 - fx) + (v11 - v10) * fx) * m_h;
+        return {du, dv};
+    }
+
 private:
     enum class Wrap { Repeat, Mirror, Clamp };
 

@@ -19,6 +19,9 @@ struct SurfaceInteraction {
     /// Shading frame; its normal is the interpolated vertex normal where the mesh has one.
     Frame sh_frame;
     Point2f uv;
+    /// Surface tangents: derivatives of `p` with respect to `uv` (bump mapping needs both; the
+    /// shading frame's first axis follows dp_du, as in Mitsuba).
+    Vector3f dp_du, dp_dv;
     float t = Inf;
     /// Direction towards the ray origin, in the shading frame.
     Vector3f wi;

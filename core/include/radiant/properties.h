@@ -62,6 +62,9 @@ public:
     /// A colour parameter that may also be a nested texture; values become constant textures.
     std::shared_ptr<Texture> get_texture(const std::string &name,
                                          std::optional<Color> def = {}) const;
+    /// A float parameter that may also be a nested texture (read with `Texture::eval_1`).
+    std::shared_ptr<Texture> get_float_texture(const std::string &name,
+                                               std::optional<float> def = {}) const;
 
     /// Nested objects of one kind, in file order; marks them used.
     std::vector<ObjectPtr> take_objects(PluginKind kind) const;

@@ -16,6 +16,12 @@ public:
     virtual Color eval(const SurfaceInteraction &si) const = 0;
     /// The average over the texture's domain (for power estimates and albedo guesses).
     virtual Color mean() const = 0;
+    /// A scalar value (roughness, weight, opacity, height): the colour's luminance, which is
+    /// the value itself for grey textures.
+    virtual float eval_1(const SurfaceInteraction &si) const { return eval(si).luminance(); }
+    /// Gradient of `eval_1` with respect to (u, v), for bump mapping. The default takes
+    /// central differences; textures with a closed form override it.
+    virtual Vector2f eval_1_grad(const SurfaceInteraction &si) const;
 };
 
 /// A uniform colour; what plain values of texture parameters become.
@@ -24,6 +30,7 @@ public:
     explicit ConstantTexture(Color c) : m_value(c) {}
     Color eval(const SurfaceInteraction &) const override { return m_value; }
     Color mean() const override { return m_value; }
+    Vector2f eval_1_grad(const SurfaceInteraction &) const override { return {0, 0}; }
 
 private:
     Color m_value;
