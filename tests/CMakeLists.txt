@@ -23,7 +23,7 @@ target_compile_definitions(test_path_nomis PRIVATE RADIANT_PLUGIN_NAME="path_nom
 set_target_properties(test_path_nomis PROPERTIES OUTPUT_NAME path_nomis PREFIX "" SUFFIX ".so"
   CXX_VISIBILITY_PRESET hidden LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests/plugins/broken)
 
-add_library(radiant-testlib STATIC common.cpp stat/chi2.cpp)
+add_library(radiant-testlib STATIC common.cpp stat/chi2.cpp stat/bsdf_checks.cpp)
 target_link_libraries(radiant-testlib PUBLIC radiant::core GTest::gtest Boost::headers)
 target_include_directories(radiant-testlib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(radiant-testlib PUBLIC

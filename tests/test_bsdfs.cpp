@@ -4,7 +4,7 @@
 #include "common.h"
 #include "radiant/bsdf.h"
 #include "radiant/plugin.h"
-#include "stat/chi2.h"
+#include "stat/bsdf_checks.h"
 
 #include <gtest/gtest.h>
 
@@ -14,15 +14,6 @@
 using namespace radiant;
 
 namespace {
-
-/// A BSDF made through the registry from `type` and XML children.
-std::shared_ptr<BSDF> make(const std::string &type, const std::string &params = "") {
-    auto objs = load_scene_string(fmt::format(
-        R"(<scene version="3.0.0"><shape type="rectangle"><bsdf type="{}">{}</bsdf></shape></scene>)",
-        type, params));
-    return std::const_pointer_cast<BSDF>(
-        std::shared_ptr<const BSDF>(objs.shapes.at(0), objs.shapes.at(0)->bsdf()));
-}
 
 SurfaceInteraction at(float cos_theta, float phi = 0.3f) {
     SurfaceInteraction si;
@@ -37,38 +28,33 @@ bool finite_nonnegative(const Color &c) {
 
 } // namespace
 
-TEST(Diffuse, SamplingMatchesPdfAndRejectsAWrongOne) {
-    auto d = make("diffuse");
-    const BSDFContext ctx;
-    std::mt19937 rng(5);
-    std::uniform_real_distribution<float> u(0, 1);
-    std::vector<float> cosines;
-    for (int i = 0; i < 5; ++i) cosines.push_back(0.05f + 0.9f * u(rng));
-    cosines.push_back(std::cos(radians(89)));
+TEST(Diffuse, PassesEveryBSDFCheckAndRejectsAWrongPdf) {
+    auto d = test::make_bsdf("diffuse", R"(<rgb name="reflectance" value="1"/>)");
+    const std::vector<float> cosines = test::test_cosines();
     const double alpha = test::sidak(0.01, int(cosines.size()));
+    test::SphereChi2Config cfg;
+    cfg.sample_count = 50000;
     for (float c : cosines) {
-        SurfaceInteraction si = at(c);
-        auto sampler = [&](Point2f s) -> std::optional<Vector3f> {
-            auto [bs, w] = d->sample(ctx, si, 0.5f, s);
-            if (w.is_black()) return std::nullopt;
-            // The weight must be eval / pdf wherever the pdf is non-zero.
-            EXPECT_NEAR(w.r, d->eval(ctx, si, bs.wo).r / d->pdf(ctx, si, bs.wo), 1e-4);
-            return bs.wo;
-        };
-        auto pdf = [&](Vector3f wo) { return d->pdf(ctx, si, wo); };
-        test::SphereChi2Config cfg;
-        cfg.sample_count = 50000;
-        EXPECT_TRUE(test::sphere_chi2_test(sampler, pdf, cfg).passes(alpha)) << c;
+        SurfaceInteraction si = test::local_interaction(c);
+        auto check = test::check_sampling(*d, si, cfg);
+        EXPECT_TRUE(check.chi2.passes(alpha)) << c << ": " << check.chi2.message;
+        EXPECT_EQ(check.weight_mismatches + check.bad_values, 0) << check.first_problem;
         auto wrong = [&](Vector3f wo) { return wo.z > 0 ? 0.5f * InvPi : 0.f; };
-        EXPECT_FALSE(test::sphere_chi2_test(sampler, wrong, cfg).passes(alpha)) << c;
+        EXPECT_FALSE(test::check_sampling(*d, si, cfg, wrong).chi2.passes(alpha)) << c;
+        // White furnace: a white Lambertian surface reflects everything.
+        int bad = 0;
+        EXPECT_NEAR(test::directional_albedo(*d, si, 1000, bad).g, 1, 1e-6);
+        EXPECT_EQ(bad, 0);
     }
+    EXPECT_LT(test::reciprocity_error(*d, 200), 1e-6);
+    EXPECT_EQ(test::find_bad_values(*d), "");
     // Light from below a one-sided diffuse surface is not reflected.
-    EXPECT_TRUE(d->sample(ctx, at(-0.5f), 0.5f, {0.3f, 0.3f}).second.is_black());
+    EXPECT_TRUE(d->sample({}, at(-0.5f), 0.5f, {0.3f, 0.3f}).second.is_black());
 }
 
 TEST(Conductor, NoneIsAPerfectMirrorAndNamedMetalsFollowFresnel) {
     const BSDFContext ctx;
-    auto mirror = make("conductor");
+    auto mirror = test::make_bsdf("conductor");
     for (float c : {1.f, 0.5f, 1e-4f}) {
         auto [bs, w] = mirror->sample(ctx, at(c), 0.5f, {0.5f, 0.5f});
         EXPECT_NEAR(w.r, 1, 1e-5) << c;
@@ -77,7 +63,7 @@ TEST(Conductor, NoneIsAPerfectMirrorAndNamedMetalsFollowFresnel) {
         EXPECT_TRUE(bs.sampled_flags & DeltaReflection);
     }
     // Gold at normal incidence: ((n - 1)^2 + k^2) / ((n + 1)^2 + k^2) per channel.
-    auto gold = make("conductor", R"(<string name="material" value="Au"/>)");
+    auto gold = test::make_bsdf("conductor", R"(<string name="material" value="Au"/>)");
     auto [bs, w] = gold->sample(ctx, at(1), 0.5f, {0.5f, 0.5f});
     const float n[3] = {0.143036f, 0.375307f, 1.44205f}, k[3] = {3.983f, 2.38556f, 1.60336f};
     for (int i = 0; i < 3; ++i) {
@@ -88,15 +74,17 @@ TEST(Conductor, NoneIsAPerfectMirrorAndNamedMetalsFollowFresnel) {
     EXPECT_GT(gold->sample(ctx, at(1e-4f), 0.5f, {0.5f, 0.5f}).second.b, 0.99f);
     EXPECT_EQ(gold->eval(ctx, at(1), bs.wo), Color());
     EXPECT_EQ(gold->pdf(ctx, at(1), bs.wo), 0.f);
-    EXPECT_THROW(make("conductor", R"(<string name="material" value="Unobtainium"/>)"), Error);
+    EXPECT_THROW(test::make_bsdf("conductor", R"(<string name="material" value="Unobtainium"/>)"),
+                 Error);
     EXPECT_THROW(
-        make("conductor", R"(<string name="material" value="Au"/><rgb name="eta" value="1"/>)"),
+        test::make_bsdf("conductor",
+                        R"(<string name="material" value="Au"/><rgb name="eta" value="1"/>)"),
         Error);
 }
 
 TEST(Dielectric, LobesAreChosenByFresnelAndObeySnell) {
     const BSDFContext radiance, importance{TransportMode::Importance};
-    auto glass = make("dielectric");
+    auto glass = test::make_bsdf("dielectric");
     const float eta = 1.5046f / 1.000277f;
     for (float c : {1.f, 0.8f, 0.3f, 0.02f}) {
         SurfaceInteraction si = at(c);
@@ -135,7 +123,7 @@ TEST(Dielectric, LobesAreChosenByFresnelAndObeySnell) {
 
 TEST(Dielectric, TotalInternalReflectionGrazingAndIndexMatched) {
     const BSDFContext ctx;
-    auto glass = make("dielectric");
+    auto glass = test::make_bsdf("dielectric");
     // From inside, beyond the critical angle (about 41.7 degrees from the normal).
     for (float c : {-0.5f, -0.2f, -1e-3f}) {
         for (float u : {0.01f, 0.5f, 0.99f}) {
@@ -149,9 +137,9 @@ TEST(Dielectric, TotalInternalReflectionGrazingAndIndexMatched) {
     auto [bs0, w0] = glass->sample(ctx, at(0), 0.5f, {0.5f, 0.5f});
     EXPECT_TRUE(w0.is_black());
     // An index-matched interface lets everything straight through.
-    auto matched =
-        make("dielectric",
-             R"(<float name="int_ior" value="1.333"/><string name="ext_ior" value="water"/>)");
+    auto matched = test::make_bsdf(
+        "dielectric",
+        R"(<float name="int_ior" value="1.333"/><string name="ext_ior" value="water"/>)");
     for (float c : {0.9f, 0.1f, -0.4f}) {
         auto [bs, w] = matched->sample(ctx, at(c), 0.999f, {0.5f, 0.5f});
         EXPECT_TRUE(bs.sampled_flags & DeltaTransmission);
@@ -159,8 +147,8 @@ TEST(Dielectric, TotalInternalReflectionGrazingAndIndexMatched) {
         EXPECT_NEAR(bs.wo.z, -c, 1e-6);
         EXPECT_NEAR(w.r, 1, 1e-6);
     }
-    EXPECT_THROW(make("dielectric", R"(<string name="int_ior" value="glas"/>)"), Error);
-    EXPECT_THROW(make("dielectric", R"(<float name="int_ior" value="-1"/>)"), Error);
+    EXPECT_THROW(test::make_bsdf("dielectric", R"(<string name="int_ior" value="glas"/>)"), Error);
+    EXPECT_THROW(test::make_bsdf("dielectric", R"(<float name="int_ior" value="-1"/>)"), Error);
 }
 
 TEST(RoughConductor, SamplingMatchesPdfForEveryDistribution) {
@@ -176,7 +164,7 @@ TEST(RoughConductor, SamplingMatchesPdfForEveryDistribution) {
     std::vector<float> cosines = {0.95f, 0.7f, 0.45f, 0.25f, 0.1f, std::cos(radians(89))};
     const double alpha = test::sidak(0.01, int(std::size(configs) * cosines.size()));
     for (const char *cfg_xml : configs) {
-        auto b = make("roughconductor", cfg_xml);
+        auto b = test::make_bsdf("roughconductor", cfg_xml);
         for (float c : cosines) {
             SurfaceInteraction si = at(c, 0.7f);
             auto sampler = [&](Point2f s) -> std::optional<Vector3f> {
@@ -224,7 +212,7 @@ TEST(RoughConductor, EnergyAndTheSmoothLimit) {
     // > 97% for cos >= 0.6 and > 85% at cos 0.2; alpha 0.5 keeps > 65% for cos >= 0.6.
     for (const char *d : {"beckmann", "ggx"}) {
         for (float alpha_value : {0.1f, 0.5f}) {
-            auto b = make(
+            auto b = test::make_bsdf(
                 "roughconductor",
                 fmt::format(
                     R"(<string name="distribution" value="{}"/><float name="alpha" value="{}"/>)",
@@ -239,19 +227,20 @@ TEST(RoughConductor, EnergyAndTheSmoothLimit) {
         }
     }
     // alpha -> 1e-4 is the smooth conductor.
-    auto rough = make(
+    auto rough = test::make_bsdf(
         "roughconductor",
         R"(<string name="distribution" value="ggx"/><float name="alpha" value="1e-4"/><string name="material" value="Cu"/>)");
-    auto smooth = make("conductor", R"(<string name="material" value="Cu"/>)");
+    auto smooth = test::make_bsdf("conductor", R"(<string name="material" value="Cu"/>)");
     for (float c : {0.9f, 0.4f, 0.1f}) {
         float f = smooth->sample(ctx, at(c), 0.5f, {0.5f, 0.5f}).second.g;
         EXPECT_NEAR(albedo(rough, c), f, 2e-3) << c;
     }
     // Light from below and exactly grazing light give nothing, and no NaN.
-    auto b = make("roughconductor");
+    auto b = test::make_bsdf("roughconductor");
     EXPECT_TRUE(b->sample(ctx, at(-0.3f), 0.5f, {0.3f, 0.6f}).second.is_black());
     EXPECT_TRUE(finite_nonnegative(b->sample(ctx, at(0), 0.5f, {0.3f, 0.6f}).second));
     EXPECT_EQ(b->pdf(ctx, at(0.5f), {0, 0, -1}), 0.f);
-    EXPECT_THROW(make("roughconductor", R"(<string name="distribution" value="phong"/>)"), Error);
-    EXPECT_THROW(make("roughconductor", R"(<float name="alpha" value="0"/>)"), Error);
+    EXPECT_THROW(
+        test::make_bsdf("roughconductor", R"(<string name="distribution" value="phong"/>)"), Error);
+    EXPECT_THROW(test::make_bsdf("roughconductor", R"(<float name="alpha" value="0"/>)"), Error);
 }
