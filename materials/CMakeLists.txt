@@ -1,5 +1,6 @@
 # Pieces that several BSDFs share: Fresnel terms, IOR tables, microfacet distributions.
-add_library(radiant-materials STATIC common/fresnel.cpp common/ior.cpp common/microfacet.cpp)
+add_library(radiant-materials STATIC common/fresnel.cpp common/ior.cpp common/microfacet.cpp
+  common/roughness.cpp)
 target_link_libraries(radiant-materials PUBLIC radiant::core)
 target_include_directories(radiant-materials PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 

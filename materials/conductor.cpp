@@ -24,7 +24,8 @@ public:
         bs.wo = reflect(si.wi);
         bs.pdf = 1;
         bs.sampled_flags = DeltaReflection;
-        return {bs, m_specular->eval(si) * fresnel_conductor(si.wi.z, m_eta, m_k)};
+        return {bs,
+                m_specular->eval(si) * fresnel_conductor(si.wi.z, m_eta->eval(si), m_k->eval(si))};
     }
 
     Color eval(const BSDFContext &, const SurfaceInteraction &, Vector3f) const override {
@@ -35,7 +36,7 @@ public:
     }
 
 private:
-    Color m_eta, m_k;
+    std::shared_ptr<Texture> m_eta, m_k;
     std::shared_ptr<Texture> m_specular;
 };
 

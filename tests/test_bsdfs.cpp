@@ -244,3 +244,34 @@ TEST(RoughConductor, EnergyAndTheSmoothLimit) {
         test::make_bsdf("roughconductor", R"(<string name="distribution" value="phong"/>)"), Error);
     EXPECT_THROW(test::make_bsdf("roughconductor", R"(<float name="alpha" value="0"/>)"), Error);
 }
+
+TEST(Textures, FloatAndColourParametersOfConductorsTakeTextures) {
+    const std::string bitmap = fmt::format(
+        R"(<texture type="bitmap" name="{{}}"><string name="filename" value="{}/scenes/textures/checker.png"/><boolean name="raw" value="true"/></texture>)",
+        RADIANT_SOURCE_DIR);
+    auto tex_value = [&](Point2f uv) {
+        // A white-lit diffuse surface returns its reflectance as the sample weight.
+        auto d = test::make_bsdf("diffuse", fmt::format(fmt::runtime(bitmap), "reflectance"));
+        return d->sample({}, test::local_interaction(0.8f, 0.3f, uv), 0.5f, {0.3f, 0.3f}).second;
+    };
+    auto rough_tex = test::make_bsdf("roughconductor", fmt::format(fmt::runtime(bitmap), "alpha"));
+    auto eta_tex = test::make_bsdf("conductor", fmt::format(fmt::runtime(bitmap), "eta"));
+    const BSDFContext ctx;
+    for (Point2f uv : {Point2f{0.05f, 0.05f}, Point2f{0.2f, 0.07f}, Point2f{0.7f, 0.9f}}) {
+        Color c = tex_value(uv);
+        auto rough = test::make_bsdf(
+            "roughconductor", fmt::format(R"(<float name="alpha" value="{}"/>)", c.luminance()));
+        SurfaceInteraction si = test::local_interaction(0.7f, 0.3f, uv);
+        Vector3f wo = normalize(Vector3f(0.2f, -0.3f, 0.8f));
+        EXPECT_NEAR(rough_tex->eval(ctx, si, wo).g, rough->eval(ctx, si, wo).g,
+                    1e-4f * rough->eval(ctx, si, wo).g)
+            << uv.x;
+        auto eta = test::make_bsdf(
+            "conductor", fmt::format(R"(<rgb name="eta" value="{}, {}, {}"/>)", c.r, c.g, c.b));
+        EXPECT_NEAR(eta_tex->sample(ctx, si, 0.5f, {}).second.b,
+                    eta->sample(ctx, si, 0.5f, {}).second.b, 1e-5)
+            << uv.x;
+    }
+    EXPECT_THROW(test::make_bsdf("roughconductor", R"(<float name="alpha_u" value="-0.1"/>)"),
+                 Error);
+}

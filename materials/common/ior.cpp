@@ -1,5 +1,7 @@
 #include "ior.h"
 
+#include "radiant/texture.h"
+
 #include <array>
 #include <utility>
 
@@ -82,18 +84,20 @@ float read_ior(const Properties &props, const std::string &name, const std::stri
                                         value, names));
 }
 
-void read_conductor_ior(const Properties &props, Color &eta, Color &k) {
+void read_conductor_ior(const Properties &props, std::shared_ptr<Texture> &eta,
+                        std::shared_ptr<Texture> &k) {
     if (props.has("eta") || props.has("k")) {
         if (props.has("material"))
             throw props.error("material", "give either material or eta and k, not both");
-        eta = props.get_color("eta", Color(0.f));
-        k = props.get_color("k", Color(1.f));
+        eta = props.get_texture("eta", Color(0.f));
+        k = props.get_texture("k", Color(1.f));
         return;
     }
     std::string material = props.get_string("material", "none");
     for (const Metal &m : Metals)
         if (material == m.name) {
-            eta = m.eta, k = m.k;
+            eta = std::make_shared<ConstantTexture>(m.eta);
+            k = std::make_shared<ConstantTexture>(m.k);
             return;
         }
     std::string names;

@@ -4,6 +4,7 @@
 #include "radiant/color.h"
 #include "radiant/properties.h"
 
+#include <memory>
 #include <string>
 
 namespace radiant {
@@ -14,7 +15,9 @@ float read_ior(const Properties &props, const std::string &name, const std::stri
 
 /// The complex IOR of a conductor BSDF: `material` (Mitsuba's named metals, default "none", a
 /// perfect mirror) or explicit `eta` and `k`, as Mitsuba's RGB variants reduce its measured
-/// spectra. Throws for an unknown name or when both forms are given.
-void read_conductor_ior(const Properties &props, Color &eta, Color &k);
+/// spectra. Explicit `eta` and `k` may be textures. Throws for an unknown name or when both
+/// forms are given.
+void read_conductor_ior(const Properties &props, std::shared_ptr<Texture> &eta,
+                        std::shared_ptr<Texture> &k);
 
 } // namespace radiant
