@@ -1,2 +1,3 @@
 add_subdirectory(path)
 add_subdirectory(moment)
+add_subdirectory(whitted)

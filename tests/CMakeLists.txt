@@ -23,6 +23,15 @@ target_compile_definitions(test_path_nomis PRIVATE RADIANT_PLUGIN_NAME="path_nom
 set_target_properties(test_path_nomis PROPERTIES OUTPUT_NAME path_nomis PREFIX "" SUFFIX ".so"
   CXX_VISIBILITY_PRESET hidden LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests/plugins/broken)
 
+# Whitted with the Fresnel weighting of its reflection/refraction split dropped.
+add_library(test_whitted_nofresnel MODULE ${PROJECT_SOURCE_DIR}/integrators/whitted/whitted.cpp)
+target_link_libraries(test_whitted_nofresnel PRIVATE radiant::core)
+target_compile_definitions(test_whitted_nofresnel PRIVATE RADIANT_PLUGIN_NAME="whitted_nofresnel"
+  RADIANT_TEST_DROP_FRESNEL)
+set_target_properties(test_whitted_nofresnel PROPERTIES OUTPUT_NAME whitted_nofresnel PREFIX ""
+  SUFFIX ".so" CXX_VISIBILITY_PRESET hidden
+  LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests/plugins/broken)
+
 add_library(radiant-testlib STATIC common.cpp stat/chi2.cpp stat/bsdf_checks.cpp)
 target_link_libraries(radiant-testlib PUBLIC radiant::core GTest::gtest Boost::headers)
 target_include_directories(radiant-testlib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
@@ -38,6 +47,7 @@ function(radiant_test name)
   # Every plugin and the program must be built before tests run.
   get_property(plugins GLOBAL PROPERTY RADIANT_PLUGINS)
   add_dependencies(${name} radiant test_bad_abi test_probe_first test_probe_second test_path_nomis
+    test_whitted_nofresnel
     ${plugins})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
@@ -49,6 +59,7 @@ radiant_test(test_plugins)
 radiant_test(test_render)
 radiant_test(test_cli)
 radiant_test(test_analytic)
+radiant_test(test_whitted)
 radiant_test(test_scale)
 radiant_test(test_emitters)
 radiant_test(test_needs)

@@ -1,6 +1,7 @@
 // Reference tests: every scene of scenes/validation/list.txt rendered by the path tracer
 // passes `compare` against its Mitsuba 3 reference, and the same comparison rejects three
-// small, deliberate errors (asserted here, not through WILL_FAIL).
+// small, deliberate errors (asserted here, not through WILL_FAIL). Scenes flagged !whitted,
+// where Whitted's light transport equals the full one, are also rendered by `whitted`.
 #include "common.h"
 #include "radiant/compare.h"
 #include "radiant/image_io.h"
@@ -78,6 +79,16 @@ Estimate render(const RefScene &s, std::map<std::string, std::string> defines = 
     return make_estimate(scene.sensor().film().develop(), nullptr, Spp);
 }
 
+/// The scenes where Whitted ray tracing is exact (flag !whitted).
+std::vector<RefScene> whitted_list() {
+    std::vector<RefScene> list;
+    for (const RefScene &s : read_list())
+        if (s.flags.count("whitted")) list.push_back(s);
+    return list;
+}
+
+const std::string PathTag = "<integrator type=\"path\">";
+
 Estimate reference(const RefScene &s) {
     return read_estimate((Root / "scenes/refs" / (s.name + ".exr")).string(),
                          (Root / "scenes/refs" / (s.name + "-var.exr")).string(), 0);
@@ -89,13 +100,15 @@ Estimate reference(const RefScene &s) {
 const CompareOptions &suite_options() {
     static const CompareOptions opts = [] {
         CompareOptions o;
-        o.alpha = 1 - std::pow(1 - 0.01, 1.0 / double(read_list().size()));
+        double comparisons = double(read_list().size() + whitted_list().size());
+        o.alpha = 1 - std::pow(1 - 0.01, 1.0 / comparisons);
         return o;
     }();
     return opts;
 }
 
 class Reference : public ::testing::TestWithParam<RefScene> {};
+class WhittedReference : public ::testing::TestWithParam<RefScene> {};
 
 } // namespace
 
@@ -137,14 +150,34 @@ TEST_P(Reference, RejectsNextEventEstimationWithoutMis) {
     const RefScene &s = GetParam();
     if (s.flags.count("mis-blind")) GTEST_SKIP() << "marked !mis-blind in list.txt";
     PluginRegistry::instance().set_search_path({RADIANT_TEST_PLUGINS "/broken"});
-    CompareResult r =
-        compare(render(s, {}, "<integrator type=\"path\">", "<integrator type=\"path_nomis\">"),
-                reference(s), suite_options());
+    CompareResult r = compare(render(s, {}, PathTag, "<integrator type=\"path_nomis\">"),
+                              reference(s), suite_options());
     EXPECT_FALSE(r.passed()) << s.name << ": " << r.summary();
 }
 
-INSTANTIATE_TEST_SUITE_P(Scenes, Reference, ::testing::ValuesIn(read_list()), [](const auto &info) {
+// Whitted's default min_weight (1e-3) leaves out the branches a sampled reference almost never
+// draws (deep internal reflections, each about 4%); computed exactly, they are a non-zero mean
+// where both renders of a path tracer have zero variance. The bias is below 0.1% of a pixel.
+TEST_P(WhittedReference, WhittedMatchesMitsuba) {
+    const RefScene &s = GetParam();
+    CompareResult r = compare(render(s, {}, PathTag, "<integrator type=\"whitted\">"), reference(s),
+                              suite_options());
+    EXPECT_TRUE(r.passed()) << s.name << ": " << r.summary();
+    std::printf("%s (whitted): %s\n", s.name.c_str(), r.summary().c_str());
+}
+
+TEST_P(WhittedReference, RejectsWhittedWithoutFresnelSplit) {
+    const RefScene &s = GetParam();
+    PluginRegistry::instance().set_search_path({RADIANT_TEST_PLUGINS "/broken"});
+    CompareResult r = compare(render(s, {}, PathTag, "<integrator type=\"whitted_nofresnel\">"),
+                              reference(s), suite_options());
+    EXPECT_FALSE(r.passed()) << s.name << ": " << r.summary();
+}
+
+const auto SceneName = [](const auto &info) {
     std::string n = info.param.name;
     std::replace(n.begin(), n.end(), '-', '_');
     return n;
-});
+};
+INSTANTIATE_TEST_SUITE_P(Scenes, Reference, ::testing::ValuesIn(read_list()), SceneName);
+INSTANTIATE_TEST_SUITE_P(Scenes, WhittedReference, ::testing::ValuesIn(whitted_list()), SceneName);

@@ -74,6 +74,12 @@ TEST(Transform, RotateIsCounterClockwiseInDegrees) {
     Transform diag = Transform::rotate({1, 1, 1}, 120);
     EXPECT_TRUE(near(diag.apply_vector({1, 0, 0}), {0, 1, 0}));
     EXPECT_TRUE(near(diag.apply_vector({0, 1, 0}), {0, 0, 1}));
+    // Mitsuba 3's XML uses the axis as written; its matrix for (1, 1, 0) and 40 degrees, from
+    // mitsuba.ScalarTransform4f().rotate([1, 1, 0], 40), is not a rotation.
+    Transform raw = Transform::rotate({1, 1, 0}, 40, false);
+    EXPECT_TRUE(near(raw.matrix(), rows({1, 0.233956, 0.642788, 0, 0.233956, 1, -0.642788, 0,
+                                         -0.642788, 0.642788, 0.766044, 0, 0, 0, 0, 1})));
+    EXPECT_TRUE(near(raw.inverse().matrix(), raw.matrix().inverse()));
     // A rotation's inverse is its transpose.
     Transform r = Transform::rotate({1, 2, 3}, 37);
     EXPECT_TRUE(near(r.inverse().matrix(), r.matrix().transpose()));

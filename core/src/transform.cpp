@@ -60,16 +60,18 @@ Transform Transform::scale(Vector3f s) {
     return Transform(m);
 }
 
-Transform Transform::rotate(Vector3f axis, float angle_deg) {
+Transform Transform::rotate(Vector3f axis, float angle_deg, bool normalize) {
     double len =
         std::sqrt(double(axis.x) * axis.x + double(axis.y) * axis.y + double(axis.z) * axis.z);
     if (len == 0) throw Error("rotation axis has zero length");
+    if (!normalize) len = 1;
     double x = axis.x / len, y = axis.y / len, z = axis.z / len;
     double th = angle_deg * (M_PI / 180.0), s = std::sin(th), c = std::cos(th), t = 1 - c;
     Matrix4 m = Matrix4::identity();
     m.m[0][0] = x * x * t + c, m.m[0][1] = x * y * t - z * s, m.m[0][2] = x * z * t + y * s;
     m.m[1][0] = x * y * t + z * s, m.m[1][1] = y * y * t + c, m.m[1][2] = y * z * t - x * s;
     m.m[2][0] = x * z * t - y * s, m.m[2][1] = y * z * t + x * s, m.m[2][2] = z * z * t + c;
+    if (std::abs(x * x + y * y + z * z - 1) > 1e-6) return Transform(m);
     return {m, m.transpose()};
 }
 

@@ -69,8 +69,14 @@ Transform parse_transform(const File &f, pugi::xml_node node, const AttrReader &
             check_attributes(f, c, {"value", "x", "y", "z", "angle"});
             auto angle = numbers(f, c, attr(f, c, "angle"));
             if (angle.size() != 1) throw Error("rotate needs one angle", f.loc(c));
+            Vector3f axis = vec3(f, c, 0, attr);
+            // Mitsuba 3 uses the axis as written; so does radiant, so that files render alike.
+            if (std::abs(squared_norm(axis) - 1) > 1e-4f)
+                warn("{}: rotate axis ({}, {}, {}) is not unit length; as in Mitsuba 3 it is used "
+                     "as given, which also scales and shears (normalize it for a rotation)",
+                     f.loc(c).str(), axis.x, axis.y, axis.z);
             try {
-                op = Transform::rotate(vec3(f, c, 0, attr), float(angle[0]));
+                op = Transform::rotate(axis, float(angle[0]), false);
             } catch (const Error &e) {
                 throw Error(e.message(), f.loc(c));
             }

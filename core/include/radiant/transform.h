@@ -27,7 +27,9 @@ public:
     static Transform translate(Vector3f t);
     static Transform scale(Vector3f s);
     /// Counter-clockwise rotation by `angle_deg` degrees about `axis` (Mitsuba's convention).
-    static Transform rotate(Vector3f axis, float angle_deg);
+    /// With `normalize` false the axis is used as given, as Mitsuba 3 does: an axis that is
+    /// not unit length then gives a matrix that also scales and shears.
+    static Transform rotate(Vector3f axis, float angle_deg, bool normalize = true);
     /// Camera-to-world frame looking from `origin` at `target`: +Z forward, +Y up, +X left.
     static Transform look_at(Point3f origin, Point3f target, Vector3f up);
 
