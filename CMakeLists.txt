@@ -27,12 +27,25 @@ find_package(fmt REQUIRED)
 find_package(assimp REQUIRED)
 find_package(Boost REQUIRED)
 
+set(RADIANT_INSTALL_PLUGINS ON)
 include(cmake/RadiantPlugin.cmake)
 
 add_subdirectory(core)
+add_subdirectory(check)
 add_subdirectory(materials)
 add_subdirectory(integrators)
 add_subdirectory(plugins)
+
+# The SDK: `cmake --install build --prefix P` gives P/lib/cmake/radiant for find_package(radiant).
+include(CMakePackageConfigHelpers)
+configure_package_config_file(cmake/radiantConfig.cmake.in
+  ${CMAKE_BINARY_DIR}/cmake/radiantConfig.cmake INSTALL_DESTINATION lib/cmake/radiant)
+write_basic_package_version_file(${CMAKE_BINARY_DIR}/cmake/radiantConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(EXPORT radiantTargets NAMESPACE radiant:: DESTINATION lib/cmake/radiant)
+install(FILES ${CMAKE_BINARY_DIR}/cmake/radiantConfig.cmake
+  ${CMAKE_BINARY_DIR}/cmake/radiantConfigVersion.cmake cmake/RadiantPlugin.cmake
+  DESTINATION lib/cmake/radiant)
 
 option(RADIANT_BENCHMARKS "Build the benchmark program (Google Benchmark)" ON)
 if(RADIANT_BENCHMARKS)

@@ -21,7 +21,13 @@ add_library(radiant-core SHARED
   src/warp.cpp
   src/xml_values.cpp)
 add_library(radiant::core ALIAS radiant-core)
-target_include_directories(radiant-core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+# include/ is the SDK that plugins see (installed); internal/ holds the scene loader and the
+# image comparison, which the program and the tests use but plugins do not.
+target_include_directories(radiant-core PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/internal>
+  $<INSTALL_INTERFACE:include>)
+set_target_properties(radiant-core PROPERTIES EXPORT_NAME core)
 target_compile_definitions(radiant-core PUBLIC RADIANT_VERSION="${PROJECT_VERSION}")
 target_link_libraries(radiant-core
   PUBLIC fmt::fmt
@@ -32,5 +38,9 @@ target_compile_options(radiant-core PRIVATE -Wall -Wextra -Wno-unused-parameter)
 configure_file(ocio/config.ocio ${CMAKE_BINARY_DIR}/share/radiant/ocio/config.ocio COPYONLY)
 configure_file(ocio/luts/filmic.spi1d ${CMAKE_BINARY_DIR}/share/radiant/ocio/luts/filmic.spi1d
                COPYONLY)
+
+install(TARGETS radiant-core EXPORT radiantTargets LIBRARY DESTINATION lib)
+install(DIRECTORY include/radiant DESTINATION include)
+install(DIRECTORY ocio/ DESTINATION share/radiant/ocio)
 
 add_subdirectory(cli)

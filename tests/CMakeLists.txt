@@ -32,8 +32,8 @@ set_target_properties(test_whitted_nofresnel PROPERTIES OUTPUT_NAME whitted_nofr
   SUFFIX ".so" CXX_VISIBILITY_PRESET hidden
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests/plugins/broken)
 
-add_library(radiant-testlib STATIC common.cpp stat/chi2.cpp stat/bsdf_checks.cpp)
-target_link_libraries(radiant-testlib PUBLIC radiant::core GTest::gtest Boost::headers)
+add_library(radiant-testlib STATIC common.cpp)
+target_link_libraries(radiant-testlib PUBLIC radiant::core radiant-check GTest::gtest Boost::headers)
 target_include_directories(radiant-testlib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(radiant-testlib PUBLIC
   RADIANT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
@@ -69,3 +69,8 @@ radiant_test(test_compare)
 radiant_test(test_reference)
 radiant_test(test_shapes)
 radiant_test(test_bsdfs)
+
+# The installed SDK and the plugin template (see tests/sdk/test_sdk.sh).
+add_test(NAME sdk.InstallBuildTemplateAndTestPlugins
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sdk/test_sdk.sh ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR}
+          ${CMAKE_BINARY_DIR}/tests/output/sdk)

@@ -3,6 +3,7 @@
 #include "converge.h"
 #include "radiant/logging.h"
 #include "radiant/plugin.h"
+#include "test_plugin.h"
 
 #include <CLI/CLI.hpp>
 
@@ -96,6 +97,16 @@ int main(int argc, char **argv) {
     converge->add_option("--plugin-path", plugin_path)->take_all();
     add_defines(*converge, cv_defines);
 
+    cli::TestPluginArgs tp;
+    auto *test_plugin = app.add_subcommand(
+        "test-plugin", "Run the project's statistical checks on one plugin (exit 1 on failure)");
+    test_plugin->add_option("name", tp.name, "Plugin name")->required();
+    test_plugin->add_option("--params", tp.params,
+                            "The plugin's parameters as XML, e.g. '<float name=\"alpha\" "
+                            "value=\"0.3\"/>'");
+    test_plugin->add_option("--samples", tp.samples, "Samples per statistical test (default 1e5)");
+    test_plugin->add_option("--plugin-path", plugin_path)->take_all();
+
     CLI11_PARSE(app, argc, argv);
     try {
         std::vector<std::filesystem::path> paths(plugin_path.begin(), plugin_path.end());
@@ -108,6 +119,7 @@ int main(int argc, char **argv) {
         }
         if (plugins->parsed()) return cli::plugins();
         if (compare->parsed()) return cli::compare(ca);
+        if (test_plugin->parsed()) return cli::test_plugin(tp);
         if (converge->parsed()) {
             cv.parser = parse_defines(cv_defines, {});
             for (size_t start = 0; start < cv_integrators.size();) {

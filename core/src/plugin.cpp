@@ -82,6 +82,14 @@ const PluginInfo *PluginRegistry::open(const fs::path &file, const std::string &
 }
 
 const PluginInfo &PluginRegistry::get(const std::string &name, PluginKind kind) {
+    const PluginInfo *info = &find(name);
+    if (info->kind != kind)
+        throw Error(fmt::format("plugin '{}' is a {} plugin and cannot be used as a <{}>", name,
+                                kind_tag(info->kind), kind_tag(kind)));
+    return *info;
+}
+
+const PluginInfo &PluginRegistry::find(const std::string &name) {
     std::lock_guard lock(m_mutex);
     const PluginInfo *info = nullptr;
     for (const Entry &e : m_loaded)
@@ -113,9 +121,6 @@ const PluginInfo &PluginRegistry::get(const std::string &name, PluginKind kind) 
         if (m_path.empty()) msg += " no folders";
         throw Error(msg);
     }
-    if (info->kind != kind)
-        throw Error(fmt::format("plugin '{}' is a {} plugin and cannot be used as a <{}>", name,
-                                kind_tag(info->kind), kind_tag(kind)));
     return *info;
 }
 

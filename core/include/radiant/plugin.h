@@ -38,6 +38,8 @@ public:
     /// The plugin called `name`, opened on first request. Throws when it is missing, was built
     /// for another ABI, or is not of kind `kind`.
     const PluginInfo &get(const std::string &name, PluginKind kind);
+    /// The plugin called `name`, of whatever kind (for `radiant test-plugin`).
+    const PluginInfo &find(const std::string &name);
     /// Creates an object from a plugin; checks that every parameter was read.
     ObjectPtr create(const std::string &name, PluginKind kind, const Properties &props,
                      const std::string &id = {});

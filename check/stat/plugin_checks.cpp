@@ -1,0 +1,233 @@
+#include "stat/plugin_checks.h"
+
+#include "radiant/compare.h"
+#include "radiant/emitter.h"
+#include "radiant/integrator.h"
+#include "radiant/parser.h"
+#include "radiant/plugin.h"
+#include "radiant/scene.h"
+#include "stat/bsdf_checks.h"
+
+#include <boost/math/distributions/normal.hpp>
+#include <fmt/format.h>
+
+#include <cmath>
+
+namespace radiant::test {
+
+namespace {
+
+std::string pass_fail(bool ok) {
+    return ok ? "pass" : "FAIL";
+}
+
+std::vector<CheckResult> check_bsdf(const std::string &name, const PluginCheckOptions &o) {
+    std::vector<CheckResult> out;
+    auto bsdf = make_bsdf(name, o.params);
+    std::vector<float> cosines = test_cosines();
+    const bool transmits = bsdf->flags() & (DiffuseTransmission | GlossyTransmission);
+    if (transmits)
+        for (size_t i = 0, n = cosines.size(); i < n; ++i) cosines.push_back(-cosines[i]);
+    const double level = sidak(o.alpha, int(cosines.size()));
+    SphereChi2Config cfg;
+    cfg.sample_count = o.sample_count;
+    // Fine integration of the pdf per cell: glossy lobes at grazing angles are narrow.
+    cfg.sub_grid = 64;
+    for (float c : cosines) {
+        SurfaceInteraction si = local_interaction(c);
+        std::string where = fmt::format("cos(theta_i) {:+.3f}", c);
+        if (bsdf->flags() & Smooth) {
+            BSDFChi2Check chk = check_sampling(*bsdf, si, cfg);
+            out.push_back({"chi-square sample vs pdf, " + where, pass_fail(chk.chi2.passes(level)),
+                           chk.chi2.message.empty()
+                               ? fmt::format("p = {:.3g} (level {:.2g})", chk.chi2.p_value, level)
+                               : chk.chi2.message});
+            out.push_back({"weight = eval / pdf, " + where,
+                           pass_fail(chk.weight_mismatches + chk.bad_values == 0),
+                           chk.first_problem.empty() ? "all samples" : chk.first_problem});
+        }
+        int bad = 0;
+        Color a = directional_albedo(*bsdf, si, o.sample_count, bad);
+        out.push_back({"white furnace: albedo <= 1, " + where,
+                       pass_fail(a.max_value() <= 1.005f && bad == 0),
+                       fmt::format("albedo ({:.4f}, {:.4f}, {:.4f})", a.r, a.g, a.b)});
+    }
+    if (bsdf->flags() & Smooth)
+        out.push_back({"reciprocity f(wi, wo) = f(wo, wi)", "info",
+                       fmt::format("max relative difference {:.3g}",
+                                   reciprocity_error(*bsdf, 2000, transmits))});
+    std::string bad = find_bad_values(*bsdf);
+    out.push_back({"no NaN, Inf or negative values (grazing, back-facing)", pass_fail(bad.empty()),
+                   bad.empty() ? "none" : bad});
+    return out;
+}
+
+/// Renders `body` with the integrator under test wrapped in `moment`; returns the z-score of
+/// the image mean against `expected` and the mean itself.
+std::pair<double, double> furnace(const std::string &name, const PluginCheckOptions &o,
+                                  const std::string &body, double expected) {
+    std::string xml = fmt::format(R"(<scene version="3.0.0">
+        <integrator type="moment"><integrator type="{}">{}</integrator></integrator>
+        <sensor type="perspective"><float name="fov" value="20"/>
+            <transform name="to_world"><lookat origin="0, 0, 0.5" target="0, 0, -1" up="0, 1, 0"/></transform>
+            <sampler type="independent"><integer name="sample_count" value="256"/></sampler>
+            <film type="hdrfilm"><integer name="width" value="16"/><integer name="height" value="16"/>
+                <rfilter type="box"/></film></sensor>{}</scene>)",
+                                  name, o.params, body);
+    Scene scene(load_scene_string(xml));
+    scene.integrator().preprocess(scene);
+    scene.integrator().render(scene, {});
+    Estimate e = make_estimate(scene.sensor().film().develop(), nullptr, 256);
+    double sum = 0, var = 0;
+    for (size_t i = 0; i < e.mean.data.size(); ++i)
+        sum += e.mean.data[i], var += e.variance_of_mean[i];
+    double n = double(e.mean.data.size()), mean = sum / n, se = std::sqrt(var) / n;
+    if (se <= 0) return {mean == expected ? 0 : (mean - expected) / 1e-7 / expected, mean};
+    return {(mean - expected) / se, mean};
+}
+
+std::vector<CheckResult> check_integrator(const std::string &name, const PluginCheckOptions &o) {
+    std::vector<CheckResult> out;
+    Transport t;
+    {
+        Properties props(name, {});
+        auto obj = PluginRegistry::instance().create(name, PluginKind::Integrator, props);
+        t = std::static_pointer_cast<Integrator>(obj)->transport();
+    }
+    const char *names[] = {"full", "direct only", "Whitted's subset", "diffuse only"};
+    out.push_back({"declared light transport", "info", names[int(t)]});
+    // Inside a closed, emitting diffuse sphere (Le = 1, albedo 0.5): every bounce sees the same
+    // radiance, so full transport gives Le / (1 - albedo) = 2, direct light alone 1.5.
+    const std::string closed = R"(<shape type="sphere"><boolean name="flip_normals" value="true"/>
+        <bsdf type="diffuse"><rgb name="reflectance" value="0.5"/></bsdf>
+        <emitter type="area"><rgb name="radiance" value="1"/></emitter></shape>)";
+    // A convex diffuse sphere filling the view under a uniform sky: it sees only the sky, so
+    // every transport gives albedo * sky = 0.5.
+    const std::string convex = R"(<shape type="sphere"><point name="center" value="0, 0, -1.5"/>
+        <float name="radius" value="1"/><bsdf type="diffuse"><rgb name="reflectance" value="0.5"/></bsdf></shape>
+        <emitter type="constant"><rgb name="radiance" value="1"/></emitter>)";
+    struct Case {
+        std::string label, body;
+        double expected;
+        bool applies;
+    };
+    bool full = t == Transport::Full || t == Transport::DiffuseOnly;
+    std::vector<Case> cases = {
+        {"furnace: inside an emitting sphere = 1 / (1 - albedo)", closed, 2.0, full},
+        {"furnace: inside an emitting sphere = Le + albedo Le", closed, 1.5, !full},
+        {"convex sphere under a uniform sky = albedo x sky", convex, 0.5, true}};
+    int applicable = 0;
+    for (const Case &c : cases) applicable += c.applies;
+    const double level = sidak(o.alpha, applicable);
+    for (const Case &c : cases) {
+        if (!c.applies) continue;
+        try {
+            auto [z, mean] = furnace(name, o, c.body, c.expected);
+            double p =
+                2 * boost::math::cdf(boost::math::complement(boost::math::normal(), std::abs(z)));
+            out.push_back(
+                {c.label, pass_fail(p >= level),
+                 fmt::format("mean {:.5f}, expected {}, p = {:.3g}", mean, c.expected, p)});
+        } catch (const Error &e) {
+            out.push_back({c.label, "skip", std::string("refused: ") + e.what()});
+        }
+    }
+    return out;
+}
+
+std::vector<CheckResult> check_emitter(const std::string &name, const PluginCheckOptions &o) {
+    std::vector<CheckResult> out;
+    std::string alone = fmt::format(
+        R"(<scene version="3.0.0"><emitter type="{}">{}</emitter></scene>)", name, o.params);
+    // A surface emitter needs a shape: a sphere in front of the reference point.
+    std::string on_shape = fmt::format(
+        R"(<scene version="3.0.0"><shape type="sphere"><point name="center" value="0.3, 0.2, 2"/>
+           <float name="radius" value="0.8"/><emitter type="{}">{}</emitter></shape></scene>)",
+        name, o.params);
+    SceneObjects objs;
+    try {
+        objs = load_scene_string(alone);
+        if (objs.emitters.empty() || (objs.emitters[0]->flags() & EmitterSurface))
+            objs = load_scene_string(on_shape);
+    } catch (const Error &) {
+        objs = load_scene_string(on_shape);
+    }
+    Scene scene(std::move(objs));
+    const Emitter *em = scene.emitters().at(0).get();
+    SurfaceInteraction ref;
+    ref.p = {0, 0, 0}, ref.n = {0, 0, 1}, ref.sh_frame = Frame(ref.n), ref.t = 1;
+    if (em->is_delta()) {
+        auto [ds, w] = em->sample_direction(ref, {0.3f, 0.7f});
+        out.push_back({"delta emitter: sample is finite and non-negative",
+                       pass_fail(w.is_finite() && w.r >= 0 && w.g >= 0 && w.b >= 0),
+                       fmt::format("weight ({:.4g}, {:.4g}, {:.4g})", w.r, w.g, w.b)});
+        out.push_back(
+            {"chi-square of direction sampling", "skip", "a delta emitter has no density"});
+        return out;
+    }
+    // The emitter's point and density in direction d, found by tracing from the reference.
+    auto sample_at = [&](Vector3f d, DirectionSample &ds) {
+        ds = {};
+        ds.d = d;
+        SurfaceInteraction si = scene.ray_intersect(ref.spawn_ray(d));
+        if (si.is_valid()) {
+            if (si.emitter() != em) return false;
+            ds.p = si.p, ds.n = si.n, ds.uv = si.uv, ds.dist = si.t;
+            return true;
+        }
+        ds.dist = Inf;
+        return bool(em->flags() & EmitterInfinite);
+    };
+    int mismatches = 0;
+    std::string first;
+    auto sampler = [&](Point2f u) -> std::optional<Vector3f> {
+        auto [ds, w] = em->sample_direction(ref, u);
+        if (w.is_black() || ds.pdf <= 0) return std::nullopt;
+        // The weight must be the emitted radiance over the density.
+        Ray ray = ref.spawn_ray(ds.d);
+        SurfaceInteraction si = scene.ray_intersect(ray);
+        Color Le = si.is_valid() ? (si.emitter() == em ? em->eval(si) : Color())
+                                 : em->eval_environment(ray);
+        Color expect = Le / ds.pdf;
+        if (!(std::abs(expect.g - w.g) <= 1e-3f * std::max(1.f, expect.g))) {
+            if (first.empty())
+                first =
+                    fmt::format("weight {} but radiance/pdf {} towards ({:.3f}, {:.3f}, {:.3f})",
+                                w.g, expect.g, ds.d.x, ds.d.y, ds.d.z);
+            ++mismatches;
+        }
+        return ds.d;
+    };
+    auto pdf = [&](Vector3f d) {
+        DirectionSample ds;
+        return sample_at(d, ds) ? em->pdf_direction(ref, ds) : 0.f;
+    };
+    SphereChi2Config cfg;
+    cfg.sample_count = o.sample_count;
+    cfg.sub_grid = 64;
+    Chi2Result r = sphere_chi2_test(sampler, pdf, cfg);
+    out.push_back({"chi-square of direction sampling vs pdf", pass_fail(r.passes(o.alpha)),
+                   r.message.empty() ? fmt::format("p = {:.3g}", r.p_value) : r.message});
+    out.push_back({"sample weight = radiance / pdf", pass_fail(mismatches == 0),
+                   first.empty() ? "all samples" : first});
+    return out;
+}
+
+} // namespace
+
+std::vector<CheckResult> check_plugin(const std::string &name, const PluginCheckOptions &opts) {
+    switch (PluginRegistry::instance().find(name).kind) {
+    case PluginKind::BSDF:
+        return check_bsdf(name, opts);
+    case PluginKind::Integrator:
+        return check_integrator(name, opts);
+    case PluginKind::Emitter:
+        return check_emitter(name, opts);
+    default:
+        return {{"checks for this kind of plugin", "skip",
+                 std::string("none yet for <") +
+                     kind_tag(PluginRegistry::instance().find(name).kind) + ">"}};
+    }
+}
+
+} // namespace radiant::test

@@ -1,0 +1,31 @@
+// The checks `radiant test-plugin` runs on one plugin of any kind, as a table of results. The
+// BSDF checks are those of bsdf_checks.h; integrators are checked on analytic scenes chosen by
+// the light transport they declare; emitters by chi-square of their direction sampling.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace radiant::test {
+
+struct CheckResult {
+    std::string name;
+    /// "pass", "FAIL", "info" (reported, not required) or "skip".
+    std::string status;
+    /// The measured value: a p-value, an albedo, an error, or why it was skipped.
+    std::string value;
+};
+
+struct PluginCheckOptions {
+    /// XML children for the plugin's element (its parameters), e.g. <float name="alpha" .../>.
+    std::string params;
+    /// Samples per chi-square test; more makes the tests more sensitive.
+    int sample_count = 100000;
+    /// Family-wise significance of the statistical checks (Šidák-corrected across them).
+    double alpha = 0.01;
+};
+
+/// Runs every check that applies to plugin `name` (found through the plugin registry).
+std::vector<CheckResult> check_plugin(const std::string &name, const PluginCheckOptions &opts);
+
+} // namespace radiant::test

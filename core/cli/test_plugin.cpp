@@ -1,0 +1,29 @@
+// `radiant test-plugin NAME`: the project's statistical checks on any plugin, as a table.
+#include "test_plugin.h"
+
+#include "stat/plugin_checks.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+
+namespace radiant::cli {
+
+int test_plugin(const TestPluginArgs &args) {
+    test::PluginCheckOptions opts;
+    opts.params = args.params;
+    opts.sample_count = args.samples;
+    std::vector<test::CheckResult> results = test::check_plugin(args.name, opts);
+    size_t width = 5;
+    for (const auto &r : results) width = std::max(width, r.name.size());
+    fmt::print("{:<{}}  {:<6}  {}\n", "check", width, "result", "value");
+    int failed = 0;
+    for (const auto &r : results) {
+        fmt::print("{:<{}}  {:<6}  {}\n", r.name, width, r.status, r.value);
+        failed += r.status == "FAIL";
+    }
+    fmt::print("{}: {} check(s), {} failed\n", args.name, results.size(), failed);
+    return failed ? 1 : 0;
+}
+
+} // namespace radiant::cli
