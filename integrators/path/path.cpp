@@ -38,16 +38,18 @@ public:
         Ray ray = primary;
         Color L, beta(1.f);
         float eta = 1, prev_pdf = 1;
-        bool prev_delta = true;
+        // Until the path leaves a vertex other than by a null lobe (a thin pane), it is still
+        // the camera ray as far as hide_emitters is concerned (Mitsuba 3's `valid_ray`).
+        bool prev_delta = true, camera_ray = true;
         SurfaceInteraction prev;
         for (uint32_t depth = 0;; ++depth) {
             SurfaceInteraction si = scene.ray_intersect(ray);
 
             // Emission found by the previous BSDF sample (or seen by the camera). As in
-            // Mitsuba 3, hide_emitters hides the environment behind camera rays that escape;
-            // area lights seen directly stay visible.
+            // Mitsuba 3, hide_emitters hides the environment behind camera rays that escape,
+            // also through null lobes; area lights seen directly stay visible.
             if (!si.is_valid()) {
-                Color Le = m_hide_emitters && depth == 0 ? Color() : scene.eval_environment(ray);
+                Color Le = m_hide_emitters && camera_ray ? Color() : scene.eval_environment(ray);
                 if (!Le.is_black()) {
                     float w = prev_delta ? 1 : mis(prev_pdf, scene.pdf_environment(ray.d));
                     L += beta * Le * w;
@@ -87,6 +89,7 @@ public:
             prev = si;
             prev_pdf = bs.pdf;
             prev_delta = bs.sampled_flags & Delta;
+            camera_ray = camera_ray && (bs.sampled_flags & Null);
             ray = si.spawn_ray(si.to_world(bs.wo));
 
             if (depth + 1 >= m_rr_depth) {

@@ -30,5 +30,14 @@ inline Vector3f reflect(Vector3f wi) {
 inline Vector3f refract(Vector3f wi, float cos_theta_t, float eta_ti) {
     return {-eta_ti * wi.x, -eta_ti * wi.y, cos_theta_t};
 }
+/// Mirror direction of `wi` about the microfacet normal `m`.
+inline Vector3f reflect(Vector3f wi, Vector3f m) {
+    return m * (2 * dot(wi, m)) - wi;
+}
+/// Refracted direction of `wi` through the microfacet normal `m`, given the refracted cosine
+/// and eta_ti that `fresnel_dielectric(dot(wi, m), eta)` returns.
+inline Vector3f refract(Vector3f wi, Vector3f m, float cos_theta_t, float eta_ti) {
+    return m * (dot(wi, m) * eta_ti + cos_theta_t) - wi * eta_ti;
+}
 
 } // namespace radiant

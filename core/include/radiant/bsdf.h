@@ -21,9 +21,13 @@ enum BSDFFlags : uint32_t {
     GlossyTransmission = 1u << 3,
     DeltaReflection = 1u << 4,
     DeltaTransmission = 1u << 5,
+    /// Light passes on undeflected (wo = -wi), as through a thin pane: Mitsuba's null lobe, a
+    /// delta lobe after which a path tracer that hides emitters still treats the ray as the
+    /// camera's.
+    Null = 1u << 6,
     Diffuse = DiffuseReflection | DiffuseTransmission,
     Glossy = GlossyReflection | GlossyTransmission,
-    Delta = DeltaReflection | DeltaTransmission,
+    Delta = DeltaReflection | DeltaTransmission | Null,
     Smooth = Diffuse | Glossy,
 };
 

@@ -1,0 +1,157 @@
+// Rough dielectric (Mitsuba 3 `roughdielectric`): Walter et al. 2007's microfacet model of a
+// rough interface between two dielectrics, with Beckmann (default) or GGX normals and Smith
+// shadowing. As in Mitsuba 3, a sample draws a microfacet normal and picks reflection or
+// refraction by that microfacet's Fresnel reflectance, and transmitted radiance is scaled by
+// 1/eta^2 in radiance mode only (the solid-angle compression across the interface), so the
+// importance-mode BSDF is the adjoint of the radiance-mode one.
+#include "common/fresnel.h"
+#include "common/ior.h"
+#include "common/microfacet.h"
+#include "radiant/bsdf.h"
+#include "radiant/plugin.h"
+#include "radiant/texture.h"
+
+#include <cmath>
+
+namespace radiant {
+
+namespace {
+
+/// A roughness parameter (float or float texture, default 0.1); plain values must be positive.
+std::shared_ptr<Texture> read_alpha(const Properties &props, const std::string &name) {
+    if (props.has(name) && props.type_of(name) != PropertyType::Object &&
+        !(props.get_float(name) > 0))
+        throw props.error(name, "roughness must be positive");
+    return props.get_float_texture(name, 0.1f);
+}
+
+} // namespace
+
+class RoughDielectric final : public BSDF {
+public:
+    explicit RoughDielectric(const Properties &props) {
+        std::string dist = props.get_string("distribution", "beckmann");
+        if (dist != "beckmann" && dist != "ggx")
+            throw props.error("distribution", "distribution must be beckmann or ggx");
+        m_type = dist == "ggx" ? MicrofacetDistribution::Type::GGX
+                               : MicrofacetDistribution::Type::Beckmann;
+        // Mitsuba wants both anisotropic roughnesses or neither.
+        bool has_u = props.has("alpha_u"), has_v = props.has("alpha_v");
+        if (has_u || has_v) {
+            if (!has_u || !has_v)
+                throw props.error(has_u ? "alpha_u" : "alpha_v", "give both alpha_u and alpha_v");
+            if (props.has("alpha"))
+                throw props.error("alpha", "give either alpha or alpha_u and alpha_v");
+            m_alpha_u = read_alpha(props, "alpha_u");
+            m_alpha_v = read_alpha(props, "alpha_v");
+        } else {
+            m_alpha_u = m_alpha_v = read_alpha(props, "alpha");
+        }
+        m_visible = props.get_bool("sample_visible", true);
+        float int_ior = read_ior(props, "int_ior", "bk7");
+        float ext_ior = read_ior(props, "ext_ior", "air");
+        m_eta = int_ior / ext_ior;
+        m_reflectance = props.get_texture("specular_reflectance", Color(1.f));
+        m_transmittance = props.get_texture("specular_transmittance", Color(1.f));
+        // Mitsuba refuses equal IORs. Here an index-matched interface refracts nothing and
+        // reflects nothing, whatever the microfacet: all light goes straight through.
+        m_flags = m_eta == 1 ? DeltaTransmission : GlossyReflection | GlossyTransmission;
+    }
+
+    std::pair<BSDFSample, Color> sample(const BSDFContext &ctx, const SurfaceInteraction &si,
+                                        float u1, Point2f u) const override {
+        BSDFSample bs;
+        float cos_i = si.wi.z;
+        if (cos_i == 0) return {bs, {}};
+        if (m_eta == 1) {
+            bs.wo = -si.wi;
+            bs.pdf = 1;
+            bs.sampled_flags = DeltaTransmission;
+            return {bs, m_transmittance->eval(si)};
+        }
+        // Sample the normals visible from wi's side; the microfacets face the macro normal.
+        Vector3f m = distribution(si, true).sample(cos_i > 0 ? si.wi : -si.wi, u);
+        DielectricFresnel f = fresnel_dielectric(dot(si.wi, m), m_eta);
+        if (u1 < f.reflectance) {
+            bs.wo = reflect(si.wi, m);
+            bs.sampled_flags = GlossyReflection;
+            if (bs.wo.z * cos_i <= 0) return {bs, {}};
+        } else {
+            bs.wo = refract(si.wi, m, f.cos_theta_t, f.eta_ti);
+            bs.eta = f.eta_it;
+            bs.sampled_flags = GlossyTransmission;
+            if (bs.wo.z * cos_i >= 0) return {bs, {}};
+        }
+        bs.pdf = pdf(ctx, si, bs.wo);
+        if (!(bs.pdf > 0)) return {bs, {}};
+        return {bs, eval(ctx, si, bs.wo) / bs.pdf};
+    }
+
+    Color eval(const BSDFContext &ctx, const SurfaceInteraction &si, Vector3f wo) const override {
+        float cos_i = si.wi.z, cos_o = wo.z;
+        if (cos_i == 0 || m_eta == 1) return {};
+        bool reflected = cos_i * cos_o > 0;
+        float eta = cos_i > 0 ? m_eta : 1 / m_eta;
+        Vector3f m = half_vector(si.wi, wo, reflected, eta);
+        MicrofacetDistribution distr = distribution(si, false);
+        float d = distr.D(m), g = distr.G(si.wi, wo, m);
+        if (d == 0 || g == 0) return {};
+        float fr = fresnel_dielectric(dot(si.wi, m), m_eta).reflectance;
+        // f cos(theta_o) = F D G / (4 |cos(theta_i)|).
+        if (reflected) return m_reflectance->eval(si) * (fr * d * g / (4 * std::abs(cos_i)));
+        // Walter's transmission term; its eta^2 cancels against the radiance scaling 1/eta^2.
+        float dwi = dot(si.wi, m), dwo = dot(wo, m), denom = dwi + eta * dwo;
+        float scale = ctx.mode == TransportMode::Radiance ? 1 : eta * eta;
+        float value = scale * (1 - fr) * d * g * dwi * dwo / (cos_i * denom * denom);
+        return m_transmittance->eval(si) * std::abs(value);
+    }
+
+    float pdf(const BSDFContext &, const SurfaceInteraction &si, Vector3f wo) const override {
+        float cos_i = si.wi.z, cos_o = wo.z;
+        if (cos_i == 0 || m_eta == 1) return 0;
+        bool reflected = cos_i * cos_o > 0;
+        float eta = cos_i > 0 ? m_eta : 1 / m_eta;
+        Vector3f m = half_vector(si.wi, wo, reflected, eta);
+        float dwi = dot(si.wi, m), dwo = dot(wo, m);
+        // Microfacets seen from the wrong side (which Smith's G1 zeroes) are never sampled.
+        if (dwi * cos_i <= 0 || dwo * cos_o <= 0) return 0;
+        // Jacobians of the half-vector maps: 1 / (4 wo.m) for reflection, Walter's
+        // eta^2 |wo.m| / (wi.m + eta wo.m)^2 for refraction.
+        float denom = dwi + eta * dwo;
+        float jacobian = reflected ? 1 / (4 * dwo) : eta * eta * dwo / (denom * denom);
+        float fr = fresnel_dielectric(dwi, m_eta).reflectance;
+        float p = distribution(si, true).pdf(cos_i > 0 ? si.wi : -si.wi, m);
+        return p * (reflected ? fr : 1 - fr) * std::abs(jacobian);
+    }
+
+private:
+    /// Walter's generalized half vector wi + eta wo (wi + wo for reflection), on the side of
+    /// the macro normal.
+    static Vector3f half_vector(Vector3f wi, Vector3f wo, bool reflected, float eta) {
+        Vector3f m = normalize(wi + wo * (reflected ? 1 : eta));
+        return m.z < 0 ? -m : m;
+    }
+
+    /// The distribution at this hit. For sampling without visible normals, Walter's trick
+    /// widens it by 1.2 - 0.2 sqrt|cos(theta_i)| to lower the sample weights, as Mitsuba does.
+    MicrofacetDistribution distribution(const SurfaceInteraction &si, bool for_sampling) const {
+        // Below 1e-4 the lobe is narrower than float directions resolve (NaN becomes 1e-4).
+        float au = m_alpha_u->eval_1(si), av = m_alpha_v->eval_1(si);
+        au = au > 1e-4f ? au : 1e-4f, av = av > 1e-4f ? av : 1e-4f;
+        if (for_sampling && !m_visible) {
+            float s = 1.2f - 0.2f * std::sqrt(std::abs(si.wi.z));
+            au *= s, av *= s;
+        }
+        return MicrofacetDistribution(m_type, au, av, m_visible);
+    }
+
+    MicrofacetDistribution::Type m_type;
+    std::shared_ptr<Texture> m_alpha_u, m_alpha_v, m_reflectance, m_transmittance;
+    float m_eta;
+    bool m_visible;
+};
+
+} // namespace radiant
+
+RADIANT_EXPORT_PLUGIN(radiant::RoughDielectric,
+                      "Rough dielectric (Walter et al. 2007, Beckmann or GGX microfacets)")
