@@ -1,10 +1,17 @@
 <?xml version="1.0" encoding="utf-8"?>
-<!-- A caustic: a glass sphere over a diffuse floor, lit by a small light. Its pixels are too
-     heavy-tailed for the per-pixel test, so it is used for speed against error only. -->
+<!-- A caustic: a smooth glass sphere focusing a sphere light onto a diffuse floor, plus a dim
+     uniform environment. A path tracer finds the caustic only when a diffuse bounce from the
+     floor happens to refract through the sphere into the light, so the light is the size that
+     makes that reasonably likely: radius 0.5 (it was 0.15, with the same power, and its
+     estimates were too noisy for the reference test's checks to have any power: s.e. 0.43% of
+     the image at 1024 spp). The environment gives next-event estimation something for its MIS
+     weight to matter on (the light alone is too small for BSDF sampling to find from the
+     floor), and max_depth 4 ends at the shortest caustic path (camera, floor, two
+     refractions, light), so one bounce less removes the caustic. -->
 <scene version="3.0.0">
     <default name="spp" value="64"/>
     <default name="res" value="64"/>
-    <default name="max_depth" value="8"/>
+    <default name="max_depth" value="4"/>
 
     <integrator type="path">
         <integer name="max_depth" value="$max_depth"/>
@@ -27,8 +34,9 @@
         <point name="center" value="0, 1, 0"/><float name="radius" value="0.6"/>
         <bsdf type="dielectric"/>
     </shape>
+    <emitter type="constant"><rgb name="radiance" value="0.1"/></emitter>
     <shape type="sphere">
-        <point name="center" value="0.6, 4, 0.2"/><float name="radius" value="0.15"/>
-        <emitter type="area"><rgb name="radiance" value="300"/></emitter>
+        <point name="center" value="0.6, 4, 0.2"/><float name="radius" value="0.5"/>
+        <emitter type="area"><rgb name="radiance" value="27"/></emitter>
     </shape>
 </scene>
