@@ -6,7 +6,7 @@
 // importance-mode BSDF is the adjoint of the radiance-mode one.
 #include "common/fresnel.h"
 #include "common/ior.h"
-#include "common/microfacet.h"
+#include "common/roughness.h"
 #include "radiant/bsdf.h"
 #include "radiant/plugin.h"
 #include "radiant/texture.h"
@@ -15,39 +15,9 @@
 
 namespace radiant {
 
-namespace {
-
-/// A roughness parameter (float or float texture, default 0.1); plain values must be positive.
-std::shared_ptr<Texture> read_alpha(const Properties &props, const std::string &name) {
-    if (props.has(name) && props.type_of(name) != PropertyType::Object &&
-        !(props.get_float(name) > 0))
-        throw props.error(name, "roughness must be positive");
-    return props.get_float_texture(name, 0.1f);
-}
-
-} // namespace
-
 class RoughDielectric final : public BSDF {
 public:
-    explicit RoughDielectric(const Properties &props) {
-        std::string dist = props.get_string("distribution", "beckmann");
-        if (dist != "beckmann" && dist != "ggx")
-            throw props.error("distribution", "distribution must be beckmann or ggx");
-        m_type = dist == "ggx" ? MicrofacetDistribution::Type::GGX
-                               : MicrofacetDistribution::Type::Beckmann;
-        // Mitsuba wants both anisotropic roughnesses or neither.
-        bool has_u = props.has("alpha_u"), has_v = props.has("alpha_v");
-        if (has_u || has_v) {
-            if (!has_u || !has_v)
-                throw props.error(has_u ? "alpha_u" : "alpha_v", "give both alpha_u and alpha_v");
-            if (props.has("alpha"))
-                throw props.error("alpha", "give either alpha or alpha_u and alpha_v");
-            m_alpha_u = read_alpha(props, "alpha_u");
-            m_alpha_v = read_alpha(props, "alpha_v");
-        } else {
-            m_alpha_u = m_alpha_v = read_alpha(props, "alpha");
-        }
-        m_visible = props.get_bool("sample_visible", true);
+    explicit RoughDielectric(const Properties &props) : m_roughness(props) {
         float int_ior = read_ior(props, "int_ior", "bk7");
         float ext_ior = read_ior(props, "ext_ior", "air");
         m_eta = int_ior / ext_ior;
@@ -135,20 +105,14 @@ private:
     /// The distribution at this hit. For sampling without visible normals, Walter's trick
     /// widens it by 1.2 - 0.2 sqrt|cos(theta_i)| to lower the sample weights, as Mitsuba does.
     MicrofacetDistribution distribution(const SurfaceInteraction &si, bool for_sampling) const {
-        // Below 1e-4 the lobe is narrower than float directions resolve (NaN becomes 1e-4).
-        float au = m_alpha_u->eval_1(si), av = m_alpha_v->eval_1(si);
-        au = au > 1e-4f ? au : 1e-4f, av = av > 1e-4f ? av : 1e-4f;
-        if (for_sampling && !m_visible) {
-            float s = 1.2f - 0.2f * std::sqrt(std::abs(si.wi.z));
-            au *= s, av *= s;
-        }
-        return MicrofacetDistribution(m_type, au, av, m_visible);
+        MicrofacetDistribution d = m_roughness.at(si);
+        if (!for_sampling || d.sample_visible()) return d;
+        return d.scaled(1.2f - 0.2f * std::sqrt(std::abs(si.wi.z)));
     }
 
-    MicrofacetDistribution::Type m_type;
-    std::shared_ptr<Texture> m_alpha_u, m_alpha_v, m_reflectance, m_transmittance;
+    Roughness m_roughness;
+    std::shared_ptr<Texture> m_reflectance, m_transmittance;
     float m_eta;
-    bool m_visible;
 };
 
 } // namespace radiant

@@ -323,17 +323,15 @@ TEST(RoughDielectric, RoughnessTextureIsReadPerHit) {
 }
 
 TEST(RoughDielectric, RejectsBadParameters) {
-    for (
-        const char *xml : {
-            R"(<string name="distribution" value="phong"/>)",
-            R"(<float name="alpha" value="0"/>)",
-            R"(<float name="alpha_u" value="0.1"/>)",
-            R"(<float name="alpha" value="0.1"/><float name="alpha_u" value="0.1"/><float name="alpha_v" value="0.1"/>)",
-            R"(<string name="int_ior" value="glas"/>)",
-            R"(<float name="ext_ior" value="-1"/>)",
-            R"(<float name="roughness" value="0.1"/>)",
-        })
-        EXPECT_THROW(test::make_bsdf("roughdielectric", xml), Error) << xml;
+    const char *bad[] = {
+        R"(<string name="distribution" value="phong"/>)",
+        R"(<float name="alpha" value="0"/>)",
+        R"(<float name="alpha" value="0.1"/><float name="alpha_u" value="0.1"/>)",
+        R"(<string name="int_ior" value="glas"/>)",
+        R"(<float name="ext_ior" value="-1"/>)",
+        R"(<float name="roughness" value="0.1"/>)",
+    };
+    for (const char *xml : bad) EXPECT_THROW(test::make_bsdf("roughdielectric", xml), Error) << xml;
 }
 
 TEST(ThinDielectric, ReflectsTheInternalBouncesAndTransmitsStraight) {
@@ -392,23 +390,21 @@ TEST(ThinDielectric, TheHiddenEnvironmentStaysHiddenBehindAPane) {
     // Mitsuba 3's path tracer treats a ray that only passed null lobes as the camera ray: with
     // hide_emitters the environment behind a pane stays hidden, while its reflection in the
     // pane shows. A pane filling the view under a white environment is then R' ~ 7.9% bright,
-    // and exactly 1 without hide_emitters (R' + T' = 1).
+    // and exactly 1 without hide_emitters (R' + T' = 1). `whitted` follows `path`.
     const std::string pane = R"(
         <shape type="rectangle"><transform name="to_world"><scale value="10"/></transform>
             <bsdf type="thindielectric"/></shape>
         <emitter type="constant"><rgb name="radiance" value="1"/></emitter>)";
-    for (bool hide : {true, false}) {
-        Image img = test::render_string(test::scene_xml(
-            pane, 8, 256,
-            fmt::format(
-                R"(<integrator type="path"><boolean name="hide_emitters" value="{}"/></integrator>)",
-                hide)));
-        double sum = 0;
-        for (float v : img.data) sum += v;
-        double mean = sum / double(img.data.size());
-        if (hide)
-            EXPECT_NEAR(mean, 0.079, 0.01);
-        else
-            EXPECT_NEAR(mean, 1, 1e-5);
-    }
+    for (const char *integrator : {"path", "whitted"})
+        for (bool hide : {true, false}) {
+            Image img = test::render_string(test::scene_xml(
+                pane, 8, 256,
+                fmt::format(R"(<integrator type="{}"><boolean name="hide_emitters" value="{}"/>)"
+                            "</integrator>",
+                            integrator, hide)));
+            double sum = 0;
+            for (float v : img.data) sum += v;
+            double mean = sum / double(img.data.size());
+            EXPECT_NEAR(mean, hide ? 0.079 : 1, hide ? 0.01 : 1e-5) << integrator;
+        }
 }

@@ -42,17 +42,18 @@ public:
 
     Color Li(const Scene &scene, Sampler &sampler, const Ray &ray) const override {
         if (m_max_depth == 0) return {};
-        return trace(scene, sampler, ray, 0, Color(1.f));
+        return trace(scene, sampler, ray, 0, Color(1.f), true);
     }
 
 private:
     /// Radiance along `ray`, whose path so far has `depth` segments before it and throughput
-    /// `beta` (used only to stop negligible branches).
+    /// `beta` (used only to stop negligible branches); `camera_ray` while it has passed only
+    /// null lobes (thin panes), behind which hide_emitters hides the environment as in `path`.
     Color trace(const Scene &scene, Sampler &sampler, const Ray &ray, uint32_t depth,
-                const Color &beta) const {
+                const Color &beta, bool camera_ray) const {
         SurfaceInteraction si = scene.ray_intersect(ray);
         if (!si.is_valid())
-            return m_hide_emitters && depth == 0 ? Color() : scene.eval_environment(ray);
+            return m_hide_emitters && camera_ray ? Color() : scene.eval_environment(ray);
         Color L;
         if (const Emitter *em = si.emitter()) L += em->eval(si);
         if (depth + 1 >= m_max_depth) return L;
@@ -82,8 +83,8 @@ private:
                 Color branch = FresnelSplit ? w * bs.pdf : w;
                 Color next = beta * branch;
                 if (next.max_value() < m_min_weight) continue;
-                L += branch *
-                     trace(scene, sampler, si.spawn_ray(si.to_world(bs.wo)), depth + 1, next);
+                L += branch * trace(scene, sampler, si.spawn_ray(si.to_world(bs.wo)), depth + 1,
+                                    next, camera_ray && (bs.sampled_flags & Null));
             }
         }
         return L;

@@ -26,6 +26,10 @@ public:
     /// Density of `sample` producing `m` (per unit solid angle of m).
     float pdf(Vector3f wi, Vector3f m) const;
 
+    bool sample_visible() const { return m_visible; }
+    /// The same distribution with both roughnesses multiplied by `s`.
+    MicrofacetDistribution scaled(float s) const { return {m_type, m_ax * s, m_ay * s, m_visible}; }
+
 private:
     Type m_type;
     float m_ax, m_ay;
