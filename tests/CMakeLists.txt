@@ -75,3 +75,4 @@ radiant_test(test_principled)
 add_test(NAME sdk.InstallBuildTemplateAndTestPlugins
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sdk/test_sdk.sh ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR}
           ${CMAKE_BINARY_DIR}/tests/output/sdk)
+radiant_test(test_dielectrics)
