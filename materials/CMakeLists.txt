@@ -1,6 +1,7 @@
-# Pieces that several BSDFs share: Fresnel terms, IOR tables, microfacet distributions.
+# Pieces that several BSDFs share: Fresnel terms, IOR tables, microfacet distributions, roughness
+# parameters, perturbed shading frames (bump and normal maps).
 add_library(radiant-materials STATIC common/fresnel.cpp common/ior.cpp common/microfacet.cpp
-  common/roughness.cpp)
+  common/roughness.cpp common/perturbed_frame.cpp)
 target_link_libraries(radiant-materials PUBLIC radiant::core)
 target_include_directories(radiant-materials PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 
@@ -8,3 +9,8 @@ radiant_add_plugin(diffuse SOURCES diffuse.cpp)
 radiant_add_plugin(conductor SOURCES conductor.cpp LIBS radiant-materials)
 radiant_add_plugin(dielectric SOURCES dielectric.cpp LIBS radiant-materials)
 radiant_add_plugin(roughconductor SOURCES roughconductor.cpp LIBS radiant-materials)
+radiant_add_plugin(twosided SOURCES twosided.cpp)
+radiant_add_plugin(mask SOURCES mask.cpp)
+radiant_add_plugin(blendbsdf SOURCES blendbsdf.cpp)
+radiant_add_plugin(bumpmap SOURCES bumpmap.cpp LIBS radiant-materials)
+radiant_add_plugin(normalmap SOURCES normalmap.cpp LIBS radiant-materials)

@@ -129,6 +129,21 @@ std::vector<ObjectPtr> Properties::take_objects(PluginKind kind) const {
     return out;
 }
 
+std::vector<ObjectPtr> Properties::take_objects_by_name(PluginKind kind) const {
+    std::vector<const Property *> found;
+    for (const Property &p : m_entries)
+        if (p.type == PropertyType::Object && std::get<ObjectPtr>(p.value)->kind() == kind)
+            found.push_back(&p);
+    std::stable_sort(found.begin(), found.end(),
+                     [](const Property *a, const Property *b) { return a->name < b->name; });
+    std::vector<ObjectPtr> out;
+    for (const Property *p : found) {
+        p->used = true;
+        out.push_back(std::get<ObjectPtr>(p->value));
+    }
+    return out;
+}
+
 void Properties::ignore(std::initializer_list<const char *> names) const {
     for (const char *n : names)
         if (const Property *p = find(n)) p->used = true;
