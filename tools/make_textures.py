@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Writes the small textures the validation scenes use (run with the tools venv):
 scenes/textures/sky.exr, a 64x32 lat-long sky with a gradient and a small bright sun, and
-scenes/textures/checker.png, a 64x64 sRGB checkerboard with a colour ramp."""
+scenes/textures/checker.png, a 64x64 sRGB checkerboard with a colour ramp, and the 32x32
+heightmap.png, normalmap.png and opacity.png of the wrapper-BSDF scene (normal-bump.xml)."""
 import pathlib
 
 import mitsuba as mi
@@ -30,3 +31,26 @@ checker = ((x // 8 + y // 8) % 2).astype(np.float32)
 rgb = np.stack([0.2 + 0.7 * checker, 0.2 + 0.5 * x / n, 0.8 - 0.6 * checker * y / n], -1)
 img = (np.clip(rgb, 0, 1) * 255 + 0.5).astype(np.uint8)
 mi.Bitmap(img, mi.Bitmap.PixelFormat.RGB).write(str(out / "checker.png"))
+
+# Bump and normal maps, 32x32, periodic so that they tile and close around a sphere's seam.
+n = 32
+t = (np.arange(n) + 0.5) / n
+U, V = np.meshgrid(t, t, indexing="xy")
+# heightmap.png (grey, read raw): an egg crate of 4x4 bumps, heights in [0, 1].
+height = 0.5 + 0.5 * np.cos(2 * np.pi * 4 * U) * np.cos(2 * np.pi * 4 * V)
+img = (height * 255 + 0.5).astype(np.uint8)[..., None]
+mi.Bitmap(img, mi.Bitmap.PixelFormat.Y).write(str(out / "heightmap.png"))
+# normalmap.png (RGB, read raw): tangent-space normals (n + 1) / 2 of a 3x2 wave pattern,
+# tilted up to about 35 degrees.
+dx = -0.7 * np.cos(2 * np.pi * 3 * U) * np.sin(2 * np.pi * 2 * V)
+dy = -0.5 * np.sin(2 * np.pi * 3 * U) * np.cos(2 * np.pi * 2 * V)
+nrm = np.stack([dx, dy, np.ones_like(dx)], -1)
+nrm /= np.linalg.norm(nrm, axis=-1, keepdims=True)
+img = ((nrm + 1) / 2 * 255 + 0.5).astype(np.uint8)
+mi.Bitmap(img, mi.Bitmap.PixelFormat.RGB).write(str(out / "normalmap.png"))
+# opacity.png (grey, sRGB): opaque, with a 2x2 grid of round holes and a half-opaque band.
+d = np.hypot((U * 2) % 1 - 0.5, (V * 2) % 1 - 0.5)
+opacity = np.clip((d - 0.22) / 0.06, 0, 1)
+opacity[(V > 0.45) & (V < 0.55)] = 0.5
+img = (opacity * 255 + 0.5).astype(np.uint8)[..., None]
+mi.Bitmap(img, mi.Bitmap.PixelFormat.Y).write(str(out / "opacity.png"))
