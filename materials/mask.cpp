@@ -15,13 +15,11 @@ public:
         auto bsdfs = props.take_objects(PluginKind::BSDF);
         if (bsdfs.size() != 1) throw props.error("", "mask takes exactly one nested <bsdf>");
         m_nested = std::static_pointer_cast<BSDF>(bsdfs[0]);
-        // Mitsuba flags the pass-through as Null, an interaction that is no scattering at all.
-        // radiant has no separate Null flag: it is a delta transmission with eta 1 and weight 1,
-        // which is how the path tracer treats Mitsuba's Null too (it counts towards max_depth,
-        // carries MIS weight 1 to an emitter found behind it). Shadow rays see masked surfaces
-        // as opaque, as in Mitsuba's path tracer: light through the holes comes by BSDF
-        // sampling only.
-        m_flags = m_nested->flags() | DeltaTransmission;
+        // The pass-through is a Null interaction (no scattering: wo = -wi, eta 1, weight 1), as
+        // in Mitsuba: it counts towards max_depth, carries MIS weight 1 to an emitter found
+        // behind it, and keeps a hidden environment hidden. Shadow rays see masked surfaces as
+        // opaque, as in Mitsuba's path tracer: light through the holes comes by BSDF sampling.
+        m_flags = m_nested->flags() | Null;
     }
 
     std::pair<BSDFSample, Color> sample(const BSDFContext &ctx, const SurfaceInteraction &si,
@@ -38,7 +36,7 @@ public:
         bs.wo = -si.wi;
         bs.eta = 1;
         bs.pdf = 1 - opacity;
-        bs.sampled_flags = DeltaTransmission;
+        bs.sampled_flags = Null;
         return {bs, Color(1.f)};
     }
 

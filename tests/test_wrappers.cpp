@@ -188,7 +188,7 @@ TEST(Mask, OpacityScalesTheBSDFAndTheRestPassesStraightThrough) {
     check_every_cosine(*b, test::test_cosines(), wrong, "mask");
     for (float c : {0.7f, 0.1f}) {
         auto [bs, w] = b->sample(Ctx, at(c), 0.6f, {0.2f, 0.4f});
-        EXPECT_TRUE(bs.sampled_flags & DeltaTransmission);
+        EXPECT_TRUE(bs.sampled_flags & Null);
         EXPECT_EQ(bs.wo, -at(c).wi);
         EXPECT_EQ(bs.eta, 1.f);
         EXPECT_NEAR(bs.pdf, 0.7f, 1e-6);
