@@ -47,6 +47,9 @@ install(FILES ${CMAKE_BINARY_DIR}/cmake/radiantConfig.cmake
   ${CMAKE_BINARY_DIR}/cmake/radiantConfigVersion.cmake cmake/RadiantPlugin.cmake
   DESTINATION lib/cmake/radiant)
 
+# The validation scenes and their Mitsuba references, for `radiant test-plugin` on integrators.
+install(DIRECTORY scenes DESTINATION share/radiant)
+
 option(RADIANT_BENCHMARKS "Build the benchmark program (Google Benchmark)" ON)
 if(RADIANT_BENCHMARKS)
   add_subdirectory(benchmarks)

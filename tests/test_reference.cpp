@@ -7,76 +7,31 @@
 #include "radiant/image_io.h"
 #include "radiant/plugin.h"
 #include "radiant/scene.h"
+#include "stat/reference_scenes.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <fstream>
-#include <set>
-#include <sstream>
 
 namespace fs = std::filesystem;
 using namespace radiant;
+
+namespace radiant::test {
+/// Parameterized tests print their scene by name.
+void PrintTo(const RefScene &s, std::ostream *os) {
+    *os << s.name;
+}
+} // namespace radiant::test
 
 namespace {
 
 constexpr uint32_t Spp = 1024;
 const fs::path Root = RADIANT_SOURCE_DIR;
 
-struct RefScene {
-    std::string name, file;
-    std::map<std::string, std::string> defines;
-    std::set<std::string> flags;
-};
-
-void PrintTo(const RefScene &s, std::ostream *os) {
-    *os << s.name;
-}
+using test::RefScene;
 
 std::vector<RefScene> read_list() {
-    std::vector<RefScene> list;
-    std::ifstream in(Root / "scenes/validation/list.txt");
-    std::string line;
-    while (std::getline(in, line)) {
-        line = line.substr(0, line.find('#'));
-        std::istringstream words(line);
-        RefScene s;
-        if (!(words >> s.name >> s.file)) continue;
-        for (std::string kv; words >> kv;) {
-            if (kv[0] == '!')
-                s.flags.insert(kv.substr(1));
-            else
-                s.defines[kv.substr(0, kv.find('='))] = kv.substr(kv.find('=') + 1);
-        }
-        if (!s.flags.count("speed-only")) list.push_back(s);
-    }
-    return list;
-}
-
-/// Renders the scene with the moment integrator around its own integrator, after replacing
-/// `from` by `to` in the scene text and applying `defines` over the list's.
-Estimate render(const RefScene &s, std::map<std::string, std::string> defines = {},
-                const std::string &from = {}, const std::string &to = {}) {
-    std::ifstream in(Root / s.file);
-    std::string xml((std::istreambuf_iterator<char>(in)), {});
-    if (!from.empty()) {
-        size_t pos = xml.find(from);
-        EXPECT_NE(pos, std::string::npos) << from;
-        xml.replace(pos, from.size(), to);
-    }
-    ParserOptions opts;
-    opts.defines = s.defines;
-    for (auto &[k, v] : defines) opts.defines[k] = v;
-    opts.spp = Spp;
-    opts.seed = 1;
-    SceneObjects objs = load_scene_string(xml, opts, s.file, (Root / s.file).parent_path());
-    Properties props("moment", {});
-    props.set_object("", objs.integrator, {});
-    objs.integrator = std::static_pointer_cast<Integrator>(
-        PluginRegistry::instance().create("moment", PluginKind::Integrator, props));
-    Scene scene(std::move(objs));
-    scene.integrator().render(scene, {});
-    return make_estimate(scene.sensor().film().develop(), nullptr, Spp);
+    return test::read_reference_list(Root);
 }
 
 /// The scenes where Whitted ray tracing is exact (flag !whitted).
@@ -87,11 +42,16 @@ std::vector<RefScene> whitted_list() {
     return list;
 }
 
-const std::string PathTag = "<integrator type=\"path\">";
+const std::string &PathTag = test::PathIntegratorTag;
+
+/// The scene rendered at the test's spp and seed, with `from` replaced by `to`.
+Estimate render(const RefScene &s, const std::map<std::string, std::string> &defines = {},
+                const std::string &from = {}, const std::string &to = {}) {
+    return test::render_reference_scene(Root, s, defines, from, to, Spp, 1);
+}
 
 Estimate reference(const RefScene &s) {
-    return read_estimate((Root / "scenes/refs" / (s.name + ".exr")).string(),
-                         (Root / "scenes/refs" / (s.name + "-var.exr")).string(), 0);
+    return test::read_reference(Root, s);
 }
 
 /// The suite compares many scenes; the significance of each comparison is Šidák-corrected over

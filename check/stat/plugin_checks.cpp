@@ -7,6 +7,7 @@
 #include "radiant/plugin.h"
 #include "radiant/scene.h"
 #include "stat/bsdf_checks.h"
+#include "stat/reference_scenes.h"
 
 #include <boost/math/distributions/normal.hpp>
 #include <fmt/format.h>
@@ -116,7 +117,14 @@ std::vector<CheckResult> check_integrator(const std::string &name, const PluginC
         {"furnace: inside an emitting sphere = 1 / (1 - albedo)", closed, 2.0, full},
         {"furnace: inside an emitting sphere = Le + albedo Le", closed, 1.5, !full},
         {"convex sphere under a uniform sky = albedo x sky", convex, 0.5, true}};
-    int applicable = 0;
+    // Reference scenes whose transport the integrator solves: all for full transport, the
+    // !whitted ones for Whitted's subset; none exist for the others.
+    std::vector<RefScene> refs;
+    std::filesystem::path root = reference_root();
+    if (o.reference_spp > 0 && !root.empty() && (t == Transport::Full || t == Transport::Whitted))
+        for (const RefScene &s : read_reference_list(root))
+            if (t == Transport::Full || s.flags.count("whitted")) refs.push_back(s);
+    int applicable = int(refs.size());
     for (const Case &c : cases) applicable += c.applies;
     const double level = sidak(o.alpha, applicable);
     for (const Case &c : cases) {
@@ -132,6 +140,22 @@ std::vector<CheckResult> check_integrator(const std::string &name, const PluginC
             out.push_back({c.label, "skip", std::string("refused: ") + e.what()});
         }
     }
+    CompareOptions copts;
+    copts.alpha = level;
+    for (const RefScene &s : refs) {
+        std::string label = "reference scene " + s.name + " (Mitsuba 3)";
+        try {
+            Estimate e = render_reference_scene(root, s, {}, PathIntegratorTag,
+                                                fmt::format("<integrator type=\"{}\">", name),
+                                                o.reference_spp, 1);
+            CompareResult r = compare(e, read_reference(root, s), copts);
+            out.push_back({label, pass_fail(r.passed()), r.summary()});
+        } catch (const Error &e) {
+            out.push_back({label, "skip", std::string("refused: ") + e.what()});
+        }
+    }
+    if (refs.empty() && (t == Transport::DirectOnly || t == Transport::DiffuseOnly))
+        out.push_back({"reference scenes", "skip", "none exist for this transport"});
     return out;
 }
 

@@ -23,6 +23,9 @@ struct PluginCheckOptions {
     int sample_count = 100000;
     /// Family-wise significance of the statistical checks (Šidák-corrected across them).
     double alpha = 0.01;
+    /// Integrators: also render the reference scenes valid for their transport, at this spp
+    /// (0 skips them).
+    uint32_t reference_spp = 256;
 };
 
 /// Runs every check that applies to plugin `name` (found through the plugin registry).

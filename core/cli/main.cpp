@@ -105,6 +105,8 @@ int main(int argc, char **argv) {
                             "The plugin's parameters as XML, e.g. '<float name=\"alpha\" "
                             "value=\"0.3\"/>'");
     test_plugin->add_option("--samples", tp.samples, "Samples per statistical test (default 1e5)");
+    test_plugin->add_option("--reference-spp", tp.reference_spp,
+                            "Integrators: spp of the reference scenes (default 256, 0 skips)");
     test_plugin->add_option("--plugin-path", plugin_path)->take_all();
 
     CLI11_PARSE(app, argc, argv);

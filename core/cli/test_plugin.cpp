@@ -13,6 +13,7 @@ int test_plugin(const TestPluginArgs &args) {
     test::PluginCheckOptions opts;
     opts.params = args.params;
     opts.sample_count = args.samples;
+    opts.reference_spp = args.reference_spp;
     std::vector<test::CheckResult> results = test::check_plugin(args.name, opts);
     size_t width = 5;
     for (const auto &r : results) width = std::max(width, r.name.size());

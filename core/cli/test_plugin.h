@@ -10,6 +10,8 @@ struct TestPluginArgs {
     /// XML children giving the plugin's parameters.
     std::string params;
     int samples = 100000;
+    /// Samples per pixel of the reference scenes for integrators; 0 skips them.
+    unsigned reference_spp = 256;
 };
 
 /// Prints the table of checks; returns 1 when a required check failed.

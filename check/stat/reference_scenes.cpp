@@ -1,0 +1,82 @@
+#include "stat/reference_scenes.h"
+
+#include "radiant/error.h"
+#include "radiant/integrator.h"
+#include "radiant/parser.h"
+#include "radiant/plugin.h"
+#include "radiant/scene.h"
+#include "radiant/sensor.h"
+
+#include <fstream>
+#include <sstream>
+
+namespace fs = std::filesystem;
+
+namespace radiant::test {
+
+fs::path reference_root() {
+    std::error_code ec;
+    fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+    if (!ec) {
+        fs::path installed = exe.parent_path().parent_path() / "share" / "radiant";
+        if (fs::exists(installed / "scenes/validation/list.txt")) return installed;
+    }
+    fs::path source = RADIANT_SOURCE_DIR;
+    if (fs::exists(source / "scenes/validation/list.txt")) return source;
+    return {};
+}
+
+std::vector<RefScene> read_reference_list(const fs::path &root) {
+    std::vector<RefScene> list;
+    std::ifstream in(root / "scenes/validation/list.txt");
+    std::string line;
+    while (std::getline(in, line)) {
+        line = line.substr(0, line.find('#'));
+        std::istringstream words(line);
+        RefScene s;
+        if (!(words >> s.name >> s.file)) continue;
+        for (std::string kv; words >> kv;) {
+            if (kv[0] == '!')
+                s.flags.insert(kv.substr(1));
+            else
+                s.defines[kv.substr(0, kv.find('='))] = kv.substr(kv.find('=') + 1);
+        }
+        if (!s.flags.count("speed-only")) list.push_back(s);
+    }
+    return list;
+}
+
+Estimate render_reference_scene(const fs::path &root, const RefScene &s,
+                                const std::map<std::string, std::string> &defines,
+                                const std::string &from, const std::string &to, uint32_t spp,
+                                uint32_t seed) {
+    std::ifstream in(root / s.file);
+    std::string xml((std::istreambuf_iterator<char>(in)), {});
+    if (!from.empty()) {
+        size_t pos = xml.find(from);
+        if (pos == std::string::npos)
+            throw Error(fmt::format("{} has no '{}' to replace", s.file, from));
+        xml.replace(pos, from.size(), to);
+    }
+    ParserOptions opts;
+    opts.defines = s.defines;
+    for (auto &[k, v] : defines) opts.defines[k] = v;
+    opts.spp = spp;
+    opts.seed = seed;
+    SceneObjects objs = load_scene_string(xml, opts, s.file, (root / s.file).parent_path());
+    Properties props("moment", {});
+    props.set_object("", objs.integrator, {});
+    objs.integrator = std::static_pointer_cast<Integrator>(
+        PluginRegistry::instance().create("moment", PluginKind::Integrator, props));
+    Scene scene(std::move(objs));
+    scene.integrator().preprocess(scene);
+    scene.integrator().render(scene, {});
+    return make_estimate(scene.sensor().film().develop(), nullptr, spp);
+}
+
+Estimate read_reference(const fs::path &root, const RefScene &s) {
+    return read_estimate((root / "scenes/refs" / (s.name + ".exr")).string(),
+                         (root / "scenes/refs" / (s.name + "-var.exr")).string(), 0);
+}
+
+} // namespace radiant::test

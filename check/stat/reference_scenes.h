@@ -1,0 +1,44 @@
+// The reference scenes of scenes/validation/list.txt: reading the list, rendering a scene with
+// the moment integrator around its integrator (or another one), and reading its Mitsuba 3
+// reference. Shared by the reference tests and `radiant test-plugin`.
+#pragma once
+
+#include "radiant/compare.h"
+
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace radiant::test {
+
+struct RefScene {
+    std::string name, file;
+    std::map<std::string, std::string> defines;
+    /// Words after '!' in the list: whitted, mis-blind, speed-only, ...
+    std::set<std::string> flags;
+};
+
+/// The folder holding scenes/validation and scenes/refs: the source tree, or share/radiant
+/// beside an installed program. Empty when neither exists.
+std::filesystem::path reference_root();
+
+/// The list's scenes, without those marked !speed-only.
+std::vector<RefScene> read_reference_list(const std::filesystem::path &root);
+
+/// Renders `s` at `spp` with `seed`, wrapped in `moment`, after replacing the first `from` in
+/// the scene text by `to` and applying `defines` over the list's. Throws when `from` is absent.
+Estimate render_reference_scene(const std::filesystem::path &root, const RefScene &s,
+                                const std::map<std::string, std::string> &defines,
+                                const std::string &from, const std::string &to, uint32_t spp,
+                                uint32_t seed);
+
+/// The Mitsuba 3 reference of `s` (mean and per-sample variance).
+Estimate read_reference(const std::filesystem::path &root, const RefScene &s);
+
+/// The text of the integrator element the list's scenes use.
+inline const std::string PathIntegratorTag = "<integrator type=\"path\">";
+
+} // namespace radiant::test
