@@ -70,6 +70,7 @@ radiant_test(test_reference)
 radiant_test(test_shapes)
 radiant_test(test_bsdfs)
 radiant_test(test_principled)
+radiant_test(test_plastics)
 
 # The installed SDK and the plugin template (see tests/sdk/test_sdk.sh).
 add_test(NAME sdk.InstallBuildTemplateAndTestPlugins

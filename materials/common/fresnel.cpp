@@ -42,4 +42,16 @@ Color fresnel_conductor(float cos_i, const Color &eta, const Color &k) {
     return out;
 }
 
+float fresnel_diffuse_reflectance(float eta) {
+    if (eta < 1) {
+        float inv = 1 / eta;
+        return 0.0636f * inv + 0.6681f + eta * (0.7099f - 1.4399f * eta);
+    }
+    // A polynomial in 1 / eta, by Horner's scheme.
+    const float c[] = {0.919317f, -3.4793f, 6.75335f, -7.80989f, 4.98554f, -1.36881f};
+    float x = 1 / eta, r = 0;
+    for (int i = 5; i >= 0; --i) r = r * x + c[i];
+    return r;
+}
+
 } // namespace radiant

@@ -22,6 +22,11 @@ DielectricFresnel fresnel_dielectric(float cos_theta_i, float eta);
 /// Reflectance of a conductor of complex relative IOR eta + i k, per channel, at |cos_theta_i|.
 Color fresnel_conductor(float cos_theta_i, const Color &eta, const Color &k);
 
+/// Hemispherical average of the dielectric Fresnel reflectance for light arriving from the side
+/// where the relative IOR across the interface is `eta`, as Mitsuba 3 approximates it (Egan and
+/// Hilgeman 1973 for eta < 1, d'Eon and Irving 2011 otherwise; under 0.6% error for eta < 2).
+float fresnel_diffuse_reflectance(float eta);
+
 /// Mirror direction of `wi` about +Z (local shading frame).
 inline Vector3f reflect(Vector3f wi) {
     return {-wi.x, -wi.y, wi.z};
