@@ -129,6 +129,34 @@ double qmc_albedo(const BSDF &b, float cos_theta, int n = 1 << 18) {
     return sum / n;
 }
 
+/// Chi-square of sample against pdf and weight = eval / pdf at one incident direction.
+test::BSDFChi2Check expect_consistent_sampling(const BSDF &b, const SurfaceInteraction &si,
+                                               const test::SphereChi2Config &cfg, double alpha) {
+    test::BSDFChi2Check check = test::check_sampling(b, si, cfg);
+    EXPECT_TRUE(check.chi2.passes(alpha)) << check.chi2.message;
+    EXPECT_EQ(check.weight_mismatches + check.bad_values, 0) << check.first_problem;
+    return check;
+}
+
+/// Light from below (or a shading normal facing away from the viewer) and light exactly on
+/// the surface give nothing, and directions below the surface are never reflected into.
+void expect_nothing_from_below(const BSDF &b) {
+    const BSDFContext ctx;
+    Vector3f wo = dir(0.7f, 2.f);
+    for (float c : {-0.5f, -1e-7f, 0.f}) {
+        SurfaceInteraction below = test::local_interaction(c);
+        EXPECT_TRUE(b.sample(ctx, below, 0.01f, {0.3f, 0.6f}).second.is_black()) << c;
+        EXPECT_TRUE(b.sample(ctx, below, 0.99f, {0.3f, 0.6f}).second.is_black()) << c;
+        EXPECT_TRUE(b.eval(ctx, below, wo).is_black());
+        EXPECT_EQ(b.pdf(ctx, below, wo), 0.f);
+    }
+    SurfaceInteraction si = test::local_interaction(0.8f);
+    for (Vector3f v : {Vector3f(1, 0, 0), Vector3f(0, 0.6f, -0.8f)}) {
+        EXPECT_TRUE(b.eval(ctx, si, v).is_black());
+        EXPECT_EQ(b.pdf(ctx, si, v), 0.f);
+    }
+}
+
 std::string xml_float(const char *name, float v) {
     return fmt::format(R"(<float name="{}" value="{}"/>)", name, v);
 }
@@ -204,9 +232,7 @@ TEST(Plastic, PassesEveryBSDFCheckAndRejectsAWrongPdf) {
         for (float c : cosines) {
             SCOPED_TRACE(fmt::format("plastic {} cos {}", params, c));
             SurfaceInteraction si = test::local_interaction(c);
-            auto check = test::check_sampling(*b, si, cfg);
-            EXPECT_TRUE(check.chi2.passes(alpha)) << check.chi2.message;
-            EXPECT_EQ(check.weight_mismatches + check.bad_values, 0) << check.first_problem;
+            auto check = expect_consistent_sampling(*b, si, cfg, alpha);
             // The pdf integrates to the diffuse lobe's probability; the rest are delta samples.
             auto [bs, w] = b->sample(ctx, si, 0, {0.5f, 0.5f});
             EXPECT_NEAR(check.chi2.pdf_integral, 1 - bs.pdf, 2e-3);
@@ -315,18 +341,7 @@ TEST(Plastic, TexturesNonlinearAndHardCases) {
     EXPECT_NEAR(n.r / l.r, (1 - fdr) / (1 - 0.2 * fdr), 1e-5);
     EXPECT_NEAR(n.g / l.g, (1 - fdr) / (1 - 0.5 * fdr), 1e-5);
 
-    // Light from below (or a shading normal facing away from the viewer) and grazing light
-    // give nothing; so does a direction exactly on the surface.
-    auto b = test::make_bsdf("plastic");
-    for (float c : {-0.5f, -1e-7f, 0.f}) {
-        SurfaceInteraction below = test::local_interaction(c);
-        EXPECT_TRUE(b->sample(ctx, below, 0.01f, {0.3f, 0.6f}).second.is_black()) << c;
-        EXPECT_TRUE(b->sample(ctx, below, 0.99f, {0.3f, 0.6f}).second.is_black()) << c;
-        EXPECT_TRUE(b->eval(ctx, below, wo).is_black());
-        EXPECT_EQ(b->pdf(ctx, below, wo), 0.f);
-    }
-    EXPECT_TRUE(b->eval(ctx, si, {1, 0, 0}).is_black());
-    EXPECT_TRUE(b->eval(ctx, si, {0, 0.6f, -0.8f}).is_black());
+    expect_nothing_from_below(*test::make_bsdf("plastic"));
     EXPECT_THROW(test::make_bsdf("plastic", R"(<string name="int_ior" value="glas"/>)"), Error);
     EXPECT_THROW(test::make_bsdf("plastic", R"(<float name="ext_ior" value="-1"/>)"), Error);
     EXPECT_THROW(test::make_bsdf("plastic", R"(<float name="alpha" value="0.1"/>)"), Error);
@@ -353,9 +368,7 @@ TEST(RoughPlastic, PassesEveryBSDFCheckAndRejectsAWrongPdf) {
             // cells needs a finer grid there (at 12 or 32 midpoints it comes out 4% or 0.15%
             // off for alpha 0.1, at 64 it is exact to the test's resolution).
             cfg.sub_grid = c < 0.05f ? 64 : 12;
-            auto check = test::check_sampling(*b, si, cfg);
-            EXPECT_TRUE(check.chi2.passes(alpha)) << check.chi2.message;
-            EXPECT_EQ(check.weight_mismatches + check.bad_values, 0) << check.first_problem;
+            expect_consistent_sampling(*b, si, cfg, alpha);
             // A pdf without the reflection's Jacobian 1 / (4 wo.m) must fail the same test.
             auto wrong = [&](Vector3f wo) {
                 Vector3f m = normalize(si.wi + wo);
@@ -443,19 +456,7 @@ TEST(RoughPlastic, SmoothLimitIsPlastic) {
 }
 
 TEST(RoughPlastic, HardCasesAndInvalidParameters) {
-    const BSDFContext ctx;
-    auto b = test::make_bsdf("roughplastic");
-    Vector3f wo = dir(0.7f, 2.f);
-    for (float c : {-0.5f, -1e-7f, 0.f}) {
-        SurfaceInteraction below = test::local_interaction(c);
-        EXPECT_TRUE(b->sample(ctx, below, 0.01f, {0.3f, 0.6f}).second.is_black()) << c;
-        EXPECT_TRUE(b->sample(ctx, below, 0.99f, {0.3f, 0.6f}).second.is_black()) << c;
-        EXPECT_TRUE(b->eval(ctx, below, wo).is_black());
-        EXPECT_EQ(b->pdf(ctx, below, wo), 0.f);
-    }
-    SurfaceInteraction si = test::local_interaction(0.8f);
-    EXPECT_TRUE(b->eval(ctx, si, {0, 0.6f, -0.8f}).is_black());
-    EXPECT_EQ(b->pdf(ctx, si, {0, 0.6f, -0.8f}), 0.f);
+    expect_nothing_from_below(*test::make_bsdf("roughplastic"));
     // Mitsuba refuses an index-matched coating, an anisotropic one, and so does radiant.
     EXPECT_THROW(test::make_bsdf("roughplastic", R"(<float name="int_ior" value="1.000277"/>)"),
                  Error);
@@ -469,6 +470,11 @@ TEST(RoughPlastic, HardCasesAndInvalidParameters) {
     EXPECT_THROW(test::make_bsdf("roughplastic", R"(<float name="alpha" value="0"/>)"), Error);
     EXPECT_THROW(test::make_bsdf("roughplastic", R"(<string name="distribution" value="phong"/>)"),
                  Error);
-    EXPECT_THROW(test::make_bsdf("roughplastic", R"(<texture type="bitmap" name="alpha"/>)"),
-                 Error);
+    // alpha is a plain number: its tables are integrated for one value.
+    EXPECT_THROW(
+        test::make_bsdf("roughplastic", fmt::format(R"(<texture type="bitmap" name="alpha"><string
+                                     name="filename" value="{}/scenes/textures/checker.png"/>
+                                     </texture>)",
+                                                    RADIANT_SOURCE_DIR)),
+        Error);
 }
