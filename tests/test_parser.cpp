@@ -251,6 +251,12 @@ TEST(Parser, CommandLineOverrides) {
     EXPECT_EQ(objs.sensor->sampler().sample_count(), 3u);
     EXPECT_EQ(objs.sensor->sampler().seed(), 9u);
     EXPECT_EQ(objs.integrator->plugin_name(), "path");
+    // The replacement keeps the parameters it reads; path's rr_depth is only warned about.
+    opts.integrator = "whitted";
+    objs = load_scene_string(
+        scene(R"(<integrator type="path"><integer name="max_depth" value="3"/><integer name="rr_depth" value="2"/></integrator>)"),
+        opts);
+    EXPECT_EQ(objs.integrator->plugin_name(), "whitted");
 }
 
 TEST(Parser, ZeroSamplesIsAnError) {

@@ -155,12 +155,12 @@ private:
             kind == PluginKind::Integrator && !m_opts.integrator.empty() && m_integrator_depth == 0;
         if (replace) type = m_opts.integrator;
         Properties props(type, f.loc(n));
-        if (!replace) {
-            m_integrator_depth += kind == PluginKind::Integrator;
-            parse_children(f, n, props);
-            m_integrator_depth -= kind == PluginKind::Integrator;
-        }
-        ObjectPtr obj = PluginRegistry::instance().create(type, kind, props, id);
+        m_integrator_depth += kind == PluginKind::Integrator;
+        parse_children(f, n, props);
+        m_integrator_depth -= kind == PluginKind::Integrator;
+        // A replacing integrator keeps the parameters it shares with the scene's (max_depth,
+        // hide_emitters); the others belonged to another plugin and are only warned about.
+        ObjectPtr obj = PluginRegistry::instance().create(type, kind, props, id, replace);
         if (kind == PluginKind::Shape) {
             auto shape = std::static_pointer_cast<Shape>(obj);
             if (!shape->bsdf())

@@ -125,7 +125,7 @@ const PluginInfo &PluginRegistry::find(const std::string &name) {
 }
 
 ObjectPtr PluginRegistry::create(const std::string &name, PluginKind kind, const Properties &props,
-                                 const std::string &id) {
+                                 const std::string &id, bool lenient) {
     const PluginInfo *info;
     try {
         info = &get(name, kind);
@@ -140,7 +140,7 @@ ObjectPtr PluginRegistry::create(const std::string &name, PluginKind kind, const
         throw Error(e.message(), props.location(), name);
     }
     obj->set_identity(name, id);
-    props.check_unused(m_lenient, [](const std::string &msg) { warn("{}", msg); });
+    props.check_unused(m_lenient || lenient, [](const std::string &msg) { warn("{}", msg); });
     return obj;
 }
 

@@ -40,9 +40,10 @@ public:
     const PluginInfo &get(const std::string &name, PluginKind kind);
     /// The plugin called `name`, of whatever kind (for `radiant test-plugin`).
     const PluginInfo &find(const std::string &name);
-    /// Creates an object from a plugin; checks that every parameter was read.
+    /// Creates an object from a plugin; checks that every parameter was read (with `lenient`,
+    /// unread ones are only warned about).
     ObjectPtr create(const std::string &name, PluginKind kind, const Properties &props,
-                     const std::string &id = {});
+                     const std::string &id = {}, bool lenient = false);
     /// Opens every plugin library on the search path (for `radiant plugins`).
     std::vector<PluginInfo> list_all();
     /// Names of the plugins opened so far, in the order they were opened.

@@ -12,7 +12,8 @@ namespace radiant {
 struct ParserOptions {
     /// -D name=value overrides of <default> values.
     std::map<std::string, std::string> defines;
-    /// Replaces the scene's integrator type (--integrator), keeping none of its parameters.
+    /// Replaces the scene's integrator type (--integrator), keeping the parameters the new one
+    /// reads (the rest are warned about).
     std::string integrator;
     /// Replaces the sampler's sample_count (--spp) and seed (--seed) when set.
     int64_t spp = -1;
