@@ -78,3 +78,4 @@ add_test(NAME sdk.InstallBuildTemplateAndTestPlugins
           ${CMAKE_BINARY_DIR}/tests/output/sdk)
 radiant_test(test_dielectrics)
 radiant_test(test_wrappers)
+radiant_test(test_textures)

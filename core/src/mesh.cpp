@@ -25,10 +25,18 @@ void Mesh::set_geometry(TriangleMesh mesh, const Transform &to_world, bool flip_
         fail("mesh has {} texture coordinates for {} vertices", mesh.uvs.size(),
              mesh.positions.size());
     m_uvs = std::move(mesh.uvs);
+    const size_t faces = mesh.indices.size() / 3;
+    for (const MeshAttribute &a : mesh.attributes)
+        if ((a.channels != 1 && a.channels != 3) ||
+            a.values.size() != size_t(a.channels) * (a.per_face() ? faces : m_positions.size()))
+            fail("mesh attribute '{}' has {} values for {} {} of {} channel(s)", a.name,
+                 a.values.size(), a.per_face() ? faces : m_positions.size(),
+                 a.per_face() ? "faces" : "vertices", a.channels);
 
     // Keep only triangles that can be hit and sampled; Embree and the area table need that.
     size_t dropped_nan = 0, dropped_area = 0;
     std::vector<float> areas;
+    std::vector<size_t> kept;
     m_indices.clear();
     for (size_t f = 0; f + 2 < mesh.indices.size(); f += 3) {
         uint32_t i0 = mesh.indices[f], i1 = mesh.indices[f + 1], i2 = mesh.indices[f + 2];
@@ -45,6 +53,7 @@ void Mesh::set_geometry(TriangleMesh mesh, const Transform &to_world, bool flip_
             continue;
         }
         m_indices.insert(m_indices.end(), {i0, i1, i2});
+        kept.push_back(f / 3);
         areas.push_back(area);
         m_bbox.expand(p0), m_bbox.expand(p1), m_bbox.expand(p2);
     }
@@ -53,6 +62,16 @@ void Mesh::set_geometry(TriangleMesh mesh, const Transform &to_world, bool flip_
              dropped_nan, dropped_area);
     m_area_distr = DiscreteDistribution(areas);
     m_area = m_area_distr.sum();
+    m_attributes = std::move(mesh.attributes);
+    for (MeshAttribute &a : m_attributes) {
+        if (!a.per_face() || kept.size() == faces) continue;
+        std::vector<float> values;
+        values.reserve(kept.size() * a.channels);
+        for (size_t f : kept)
+            values.insert(values.end(), a.values.begin() + f * a.channels,
+                          a.values.begin() + (f + 1) * a.channels);
+        a.values = std::move(values);
+    }
 }
 
 namespace {
@@ -134,7 +153,7 @@ PositionSample Mesh::sample_position(Point2f u) const {
 }
 
 TriangleMesh Mesh::to_mesh() const {
-    TriangleMesh m{m_positions, m_indices, m_normals, m_uvs};
+    TriangleMesh m{m_positions, m_indices, m_normals, m_uvs, m_attributes};
     if (m_flip)
         for (size_t f = 0; f < m.indices.size(); f += 3)
             std::swap(m.indices[f + 1], m.indices[f + 2]);
@@ -143,9 +162,39 @@ TriangleMesh Mesh::to_mesh() const {
     return m;
 }
 
+Color Mesh::eval_attribute(const std::string &name, const SurfaceInteraction &si,
+                           int *channels) const {
+    const MeshAttribute *attr = nullptr;
+    for (const MeshAttribute &a : m_attributes)
+        if (a.name == name) attr = &a;
+    if (!attr) {
+        std::string names;
+        for (const MeshAttribute &a : m_attributes) names += (names.empty() ? "" : ", ") + a.name;
+        fail("the {} shape{} has no mesh attribute '{}' ({})", plugin_name(),
+             id().empty() ? "" : " '" + id() + "'", name,
+             names.empty() ? "it has none" : "it has " + names);
+    }
+    const int nc = attr->channels;
+    if (channels) *channels = nc;
+    auto value = [&](size_t i) {
+        const float *v = &attr->values[i * nc];
+        return nc == 3 ? Color(v[0], v[1], v[2]) : Color(v[0]);
+    };
+    if (attr->per_face()) return value(si.prim_index);
+    // Barycentrics of the hit point, from the areas of the sub-triangles it forms.
+    const uint32_t *idx = &m_indices[3 * si.prim_index];
+    Point3f p0 = m_positions[idx[0]];
+    Vector3f e1 = m_positions[idx[1]] - p0, e2 = m_positions[idx[2]] - p0, d = si.p - p0;
+    Vector3f n = cross(e1, e2);
+    float inv = 1 / dot(n, n);
+    float b1 = dot(cross(d, e2), n) * inv, b2 = dot(cross(e1, d), n) * inv;
+    return value(idx[0]) * (1 - b1 - b2) + value(idx[1]) * b1 + value(idx[2]) * b2;
+}
+
 float Mesh::bytes_per_triangle() const {
     size_t bytes = m_positions.size() * sizeof(Point3f) + m_indices.size() * sizeof(uint32_t) +
                    m_normals.size() * sizeof(Normal3f) + m_uvs.size() * sizeof(Point2f);
+    for (const MeshAttribute &a : m_attributes) bytes += a.values.size() * sizeof(float);
     return m_indices.empty() ? 0.f : float(bytes) / float(triangle_count());
 }
 

@@ -1,5 +1,6 @@
 #include "radiant/shape.h"
 #include "radiant/bsdf.h"
+#include "radiant/error.h"
 
 namespace radiant {
 
@@ -33,6 +34,11 @@ float Shape::pdf_direction(const SurfaceInteraction &ref, const DirectionSample 
     float cos = absdot(ds.d, ds.n);
     if (area <= 0 || cos == 0) return 0;
     return ds.dist * ds.dist / (cos * area);
+}
+
+Color Shape::eval_attribute(const std::string &name, const SurfaceInteraction &, int *) const {
+    fail("mesh attribute '{}' requested from a {} shape, which has no mesh attributes", name,
+         plugin_name());
 }
 
 } // namespace radiant

@@ -1,6 +1,6 @@
 radiant_add_plugin(rectangle SOURCES rectangle.cpp)
 radiant_add_plugin(cube SOURCES cube.cpp)
 radiant_add_plugin(obj SOURCES obj.cpp mesh_file.cpp LIBS assimp::assimp)
-radiant_add_plugin(ply SOURCES ply.cpp mesh_file.cpp LIBS assimp::assimp)
+radiant_add_plugin(ply SOURCES ply.cpp ply_reader.cpp mesh_file.cpp)
 radiant_add_plugin(sphere SOURCES sphere.cpp)
 radiant_add_plugin(disk SOURCES disk.cpp)

@@ -45,6 +45,7 @@ public:
                 for (int k = 0; k < 3; ++k) c[k] = srgb_to_linear(c[k]);
             m_texels[i] = c;
             m_mean += c;
+            for (int k = 0; k < 3; ++k) m_max[k] = std::max(m_max[k], c[k]);
         }
         m_mean = m_mean / float(m_texels.size());
     }
@@ -60,6 +61,7 @@ public:
     }
 
     Color mean() const override { return m_mean; }
+    std::optional<Color> maximum() const override { return m_max; }
 
     /// The exact derivative of the bilinear (or, for nearest, piecewise constant) lookup.
     Vector2f eval_1_grad(const SurfaceInteraction &si) const override {
@@ -98,7 +100,7 @@ private:
     Color texel(int x, int y) const { return m_texels[size_t(wrap(y, m_h)) * m_w + wrap(x, m_w)]; }
 
     std::vector<Color> m_texels;
-    Color m_mean;
+    Color m_mean, m_max{-Inf};
     int m_w = 0, m_h = 0;
     bool m_nearest = false;
     Wrap m_wrap = Wrap::Repeat;

@@ -18,19 +18,23 @@ public:
     PositionSample sample_position(Point2f u) const override;
     float surface_area() const override { return m_area; }
     TriangleMesh to_mesh() const override;
+    Color eval_attribute(const std::string &name, const SurfaceInteraction &si,
+                         int *channels = nullptr) const override;
 
     uint32_t triangle_count() const { return uint32_t(m_indices.size() / 3); }
     const std::vector<Point3f> &positions() const { return m_positions; }
     const std::vector<uint32_t> &indices() const { return m_indices; }
     bool has_normals() const { return !m_normals.empty(); }
     bool has_uvs() const { return !m_uvs.empty(); }
-    /// Memory the geometry takes, per triangle (normals and UVs only count when present).
+    const std::vector<MeshAttribute> &attributes() const { return m_attributes; }
+    /// Memory the geometry takes, per triangle (normals, UVs and attributes only count when
+    /// present).
     float bytes_per_triangle() const;
 
 protected:
     /// Takes object-space geometry and moves it to world space with `to_world`. Drops (with one
     /// warning) triangles that have a non-finite vertex or zero area. Normals and UVs may be
-    /// empty; `flip_normals` reverses the orientation.
+    /// empty; `flip_normals` reverses the orientation. Face attributes follow the triangles kept.
     void set_geometry(TriangleMesh mesh, const Transform &to_world, bool flip_normals);
 
 private:
@@ -38,6 +42,8 @@ private:
     std::vector<uint32_t> m_indices;
     std::vector<Normal3f> m_normals;
     std::vector<Point2f> m_uvs;
+    /// Only meshes whose file has extra properties have any.
+    std::vector<MeshAttribute> m_attributes;
     DiscreteDistribution m_area_distr;
     BoundingBox m_bbox;
     float m_area = 0;

@@ -8,6 +8,7 @@
 #include "radiant/properties.h"
 
 #include <memory>
+#include <string>
 #include <vector>
 
 namespace radiant {
@@ -23,12 +24,22 @@ struct PositionSample {
     float pdf = 0;
 };
 
+/// Extra per-vertex or per-face data of a mesh file (Mitsuba's mesh attributes): the name
+/// starts with "vertex_" or "face_"; `channels` (1 or 3) values per vertex or per triangle.
+struct MeshAttribute {
+    std::string name;
+    int channels = 1;
+    std::vector<float> values;
+    bool per_face() const { return name.starts_with("face_"); }
+};
+
 /// A plain triangle list in world space; what `Shape::to_mesh` hands out.
 struct TriangleMesh {
     std::vector<Point3f> positions;
     std::vector<uint32_t> indices;
     std::vector<Normal3f> normals;
     std::vector<Point2f> uvs;
+    std::vector<MeshAttribute> attributes;
 };
 
 class Shape : public Object {
@@ -58,6 +69,11 @@ public:
     virtual float surface_area() const = 0;
     /// A triangle mesh of the shape in world space (radiosity meshes from it).
     virtual TriangleMesh to_mesh() const = 0;
+    /// Mesh attribute `name` at `si` (the `mesh_attribute` texture reads it): vertex attributes
+    /// interpolated, face attributes constant per triangle, one channel as grey. `channels`
+    /// receives 1 or 3. Throws when the shape has no attribute of that name.
+    virtual Color eval_attribute(const std::string &name, const SurfaceInteraction &si,
+                                 int *channels = nullptr) const;
 
     const BSDF *bsdf() const { return m_bsdf.get(); }
     const Emitter *emitter() const { return m_emitter.get(); }

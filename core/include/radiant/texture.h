@@ -5,6 +5,8 @@
 #include "radiant/interaction.h"
 #include "radiant/object.h"
 
+#include <optional>
+
 namespace radiant {
 
 class Texture : public Object {
@@ -22,6 +24,9 @@ public:
     /// Gradient of `eval_1` with respect to (u, v), for bump mapping. The default takes
     /// central differences; textures with a closed form override it.
     virtual Vector2f eval_1_grad(const SurfaceInteraction &si) const;
+    /// The largest value of each channel over the domain, where the texture knows it before
+    /// rendering (Mitsuba 0.6's energy-conservation checks need it); empty otherwise.
+    virtual std::optional<Color> maximum() const { return std::nullopt; }
 };
 
 /// A uniform colour; what plain values of texture parameters become.
@@ -30,6 +35,7 @@ public:
     explicit ConstantTexture(Color c) : m_value(c) {}
     Color eval(const SurfaceInteraction &) const override { return m_value; }
     Color mean() const override { return m_value; }
+    std::optional<Color> maximum() const override { return m_value; }
     Vector2f eval_1_grad(const SurfaceInteraction &) const override { return {0, 0}; }
 
 private:

@@ -1,0 +1,55 @@
+// Procedural checkerboard (Mitsuba 3 `checkerboard`): color0 where the fractional parts of u and
+// v are both at most 1/2 or both above it, color1 elsewhere, after the 2D affine `to_uv`.
+#include "radiant/plugin.h"
+#include "radiant/texture.h"
+
+#include <cmath>
+
+namespace radiant {
+
+class Checkerboard final : public Texture {
+public:
+    explicit Checkerboard(const Properties &props) {
+        m_color0 = props.get_texture("color0", Color(0.4f));
+        m_color1 = props.get_texture("color1", Color(0.2f));
+        // Mitsuba keeps rows x, y and columns x, y, translation of the 4x4 transform, so a
+        // <translate> moves the pattern (and a 3x3 <matrix> loses its last column, as there).
+        const Matrix4 &m = props.get_transform("to_uv", Transform()).matrix();
+        for (int r = 0; r < 2; ++r)
+            for (int c = 0; c < 3; ++c) m_to_uv[r][c] = float(m.m[r][c == 2 ? 3 : c]);
+    }
+
+    Color eval(const SurfaceInteraction &si) const override { return pick(si).eval(si); }
+
+    /// Mitsuba 3.6's eval_1 swaps the two colours relative to its eval; radiant keeps one
+    /// pattern for both (see docs/scene-format.md).
+    float eval_1(const SurfaceInteraction &si) const override { return pick(si).eval_1(si); }
+
+    /// The pattern is piecewise constant: only the nested textures vary.
+    Vector2f eval_1_grad(const SurfaceInteraction &si) const override {
+        return pick(si).eval_1_grad(si);
+    }
+
+    Color mean() const override { return (m_color0->mean() + m_color1->mean()) * 0.5f; }
+
+    std::optional<Color> maximum() const override {
+        auto a = m_color0->maximum(), b = m_color1->maximum();
+        if (!a || !b) return std::nullopt;
+        return Color(std::max(a->r, b->r), std::max(a->g, b->g), std::max(a->b, b->b));
+    }
+
+private:
+    const Texture &pick(const SurfaceInteraction &si) const {
+        float u = m_to_uv[0][0] * si.uv.x + m_to_uv[0][1] * si.uv.y + m_to_uv[0][2];
+        float v = m_to_uv[1][0] * si.uv.x + m_to_uv[1][1] * si.uv.y + m_to_uv[1][2];
+        bool hu = u - std::floor(u) > 0.5f, hv = v - std::floor(v) > 0.5f;
+        return hu == hv ? *m_color0 : *m_color1;
+    }
+
+    std::shared_ptr<Texture> m_color0, m_color1;
+    float m_to_uv[2][3];
+};
+
+} // namespace radiant
+
+RADIANT_EXPORT_PLUGIN(radiant::Checkerboard, "Two-colour checkerboard in uv")
