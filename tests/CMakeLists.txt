@@ -79,3 +79,4 @@ add_test(NAME sdk.InstallBuildTemplateAndTestPlugins
 radiant_test(test_dielectrics)
 radiant_test(test_wrappers)
 radiant_test(test_textures)
+radiant_test(test_classic)
