@@ -82,26 +82,34 @@ float cos_pdf(Vector3f wo) {
     return wo.z > 0 ? wo.z * InvPi : 0.f;
 }
 
-} // namespace
-
-TEST(Phong, PassesEveryBSDFCheckAndRejectsAWrongPdf) {
-    // Defaults (exponent 30, 0.2 specular, 0.5 diffuse) and a glossier, specular-heavy one.
+/// The sampling checks of `phong` or `blinnphong` at the defaults (exponent 30, 0.2 specular,
+/// 0.5 diffuse) and a glossier, specular-heavy setting; `wrong_lobe(wi, wo, n)` is a flawed
+/// glossy density, mixed with the diffuse one as the BSDF mixes them, that must be rejected.
+void check_phong_family(const char *type,
+                        const std::function<float(Vector3f, Vector3f, float)> &wrong_lobe) {
     struct Config {
         float n, ks, kd;
     } configs[] = {{30, 0.2f, 0.5f}, {8, 0.7f, 0.2f}};
     for (const Config &c : configs) {
-        auto b = test::make_bsdf("phong", phong_params(c.n, c.ks, c.kd));
-        // The exponent 25% too small in the pdf: a lobe a little too wide.
-        float w = c.ks / (c.ks + c.kd), m = 0.75f * c.n;
+        auto b = test::make_bsdf(type, phong_params(c.n, c.ks, c.kd));
+        float w = c.ks / (c.ks + c.kd);
         auto wrong = [&](const SurfaceInteraction &si, Vector3f wo) {
-            float a = dot(wo, Vector3f(-si.wi.x, -si.wi.y, si.wi.z));
-            float lobe = a > 0 && wo.z > 0 ? (m + 1) / (2 * Pi) * std::pow(a, m) : 0.f;
-            return (1 - w) * cos_pdf(wo) + w * lobe;
+            return wo.z > 0 ? (1 - w) * cos_pdf(wo) + w * wrong_lobe(si.wi, wo, c.n) : 0.f;
         };
-        check_every_cosine(*b, fmt::format("phong n={}", c.n), 2, wrong);
-        EXPECT_LT(test::reciprocity_error(*b, 200), 1e-5);
-        EXPECT_EQ(test::find_bad_values(*b), "");
+        check_every_cosine(*b, fmt::format("{} n={}", type, c.n), 2, wrong);
+        EXPECT_LT(test::reciprocity_error(*b, 200), 1e-5) << type;
+        EXPECT_EQ(test::find_bad_values(*b), "") << type;
     }
+}
+
+} // namespace
+
+TEST(Phong, PassesEveryBSDFCheckAndRejectsAWrongPdf) {
+    // The exponent 25% too small in the pdf: a lobe a little too wide.
+    check_phong_family("phong", [](Vector3f wi, Vector3f wo, float n) {
+        float a = dot(wo, Vector3f(-wi.x, -wi.y, wi.z)), m = 0.75f * n;
+        return a > 0 ? (m + 1) / (2 * Pi) * std::pow(a, m) : 0.f;
+    });
     // Mitsuba 0.6's default sampling weight: 0.2 / (0.2 + 0.5) of the samples are glossy.
     auto d = test::make_bsdf("phong");
     SurfaceInteraction si = test::local_interaction(0.6f);
@@ -113,22 +121,10 @@ TEST(Phong, PassesEveryBSDFCheckAndRejectsAWrongPdf) {
 }
 
 TEST(BlinnPhong, PassesEveryBSDFCheckAndRejectsAWrongPdf) {
-    struct Config {
-        float n, ks, kd;
-    } configs[] = {{30, 0.2f, 0.5f}, {8, 0.7f, 0.2f}};
-    for (const Config &c : configs) {
-        auto b = test::make_bsdf("blinnphong", phong_params(c.n, c.ks, c.kd));
-        // The half-vector density without the reflection's Jacobian 1 / (4 wo.h).
-        float w = c.ks / (c.ks + c.kd);
-        auto wrong = [&](const SurfaceInteraction &si, Vector3f wo) {
-            if (wo.z <= 0) return 0.f;
-            Vector3f h = normalize(si.wi + wo);
-            return (1 - w) * cos_pdf(wo) + w * (c.n + 1) / (2 * Pi) * std::pow(h.z, c.n);
-        };
-        check_every_cosine(*b, fmt::format("blinnphong n={}", c.n), 2, wrong);
-        EXPECT_LT(test::reciprocity_error(*b, 200), 1e-5);
-        EXPECT_EQ(test::find_bad_values(*b), "");
-    }
+    // The half-vector density without the reflection's Jacobian 1 / (4 wo.h).
+    check_phong_family("blinnphong", [](Vector3f wi, Vector3f wo, float n) {
+        return (n + 1) / (2 * Pi) * std::pow(normalize(wi + wo).z, n);
+    });
 }
 
 TEST(RoughDiffuse, PassesEveryBSDFCheckAndRejectsAWrongPdf) {
