@@ -32,6 +32,16 @@ set_target_properties(test_whitted_nofresnel PROPERTIES OUTPUT_NAME whitted_nofr
   SUFFIX ".so" CXX_VISIBILITY_PRESET hidden
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests/plugins/broken)
 
+# The path tracer that samples cosine-weighted directions instead of asking the BSDF: the
+# second estimator that makes the references of scenes Mitsuba cannot render
+# (tools/make_radiant_refs.sh).
+add_library(test_path_cosine MODULE ${PROJECT_SOURCE_DIR}/integrators/path/path.cpp)
+target_link_libraries(test_path_cosine PRIVATE radiant::core)
+target_compile_definitions(test_path_cosine PRIVATE RADIANT_PLUGIN_NAME="path_cosine"
+  RADIANT_TEST_COSINE_SAMPLING)
+set_target_properties(test_path_cosine PROPERTIES OUTPUT_NAME path_cosine PREFIX "" SUFFIX ".so"
+  CXX_VISIBILITY_PRESET hidden LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests/plugins/reference)
+
 add_library(radiant-testlib STATIC common.cpp)
 target_link_libraries(radiant-testlib PUBLIC radiant::core radiant-check GTest::gtest Boost::headers)
 target_include_directories(radiant-testlib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
@@ -48,6 +58,7 @@ function(radiant_test name)
   get_property(plugins GLOBAL PROPERTY RADIANT_PLUGINS)
   add_dependencies(${name} radiant test_bad_abi test_probe_first test_probe_second test_path_nomis
     test_whitted_nofresnel
+    test_path_cosine
     ${plugins})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()

@@ -2,6 +2,9 @@
 // passes `compare` against its Mitsuba 3 reference, and the same comparison rejects three
 // small, deliberate errors (asserted here, not through WILL_FAIL). Scenes flagged !whitted,
 // where Whitted's light transport equals the full one, are also rendered by `whitted`.
+// Scenes marked !radiant-ref use models Mitsuba 3 lacks; their reference is radiant's own
+// at many more samples, another seed and another estimator (tools/make_radiant_refs.sh), a
+// self-consistency check.
 #include "common.h"
 #include "radiant/compare.h"
 #include "radiant/image_io.h"
@@ -74,6 +77,12 @@ class WhittedReference : public ::testing::TestWithParam<RefScene> {};
 
 TEST_P(Reference, PathTracerMatchesMitsuba) {
     const RefScene &s = GetParam();
+    if (s.flags.count("radiant-ref")) {
+        // A radiant-made reference must be independent of the render it checks.
+        Image ref = read_image((Root / "scenes/refs" / (s.name + ".exr")).string());
+        EXPECT_NE(ref.metadata["radiant:seed"], "1") << s.name;
+        EXPECT_GE(std::stoul(ref.metadata["radiant:spp"]), 8 * Spp) << s.name;
+    }
     Estimate e = render(s);
     CompareResult r = compare(e, reference(s), suite_options());
     EXPECT_TRUE(r.passed()) << s.name << ": " << r.summary();

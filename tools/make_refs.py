@@ -3,6 +3,7 @@
 
     .venv/bin/python tools/make_refs.py [NAME...] [--spp 4096] [--passes 64]
 
+Scenes marked !radiant-ref (models Mitsuba 3 lacks) are left to tools/make_radiant_refs.sh.
 Each reference is <name>.exr (mean, RGB) and <name>-var.exr (per-sample variance, RGB), with
 the Mitsuba version, variant, spp, passes and seconds in the metadata. Mitsuba's own `moment`
 integrator records its moments in XYZ in the RGB variants, so the per-channel RGB variance is
@@ -27,6 +28,8 @@ def read_list():
     for line in (ROOT / "scenes/validation/list.txt").read_text().splitlines():
         line = line.split("#")[0].split()
         if line:
+            if "!radiant-ref" in line[2:]:
+                continue
             defines = [kv for kv in line[2:] if not kv.startswith("!")]
             scenes[line[0]] = (line[1], dict(kv.split("=", 1) for kv in defines))
     return scenes
@@ -74,7 +77,8 @@ def main():
     mi.set_variant(VARIANT)
     for name in args.names or scenes:
         if name not in scenes:
-            raise SystemExit(f"unknown scene '{name}'; the list has {', '.join(scenes)}")
+            raise SystemExit(f"unknown scene '{name}' (or one with a radiant-made reference); "
+                             f"Mitsuba renders {', '.join(scenes)}")
         render(name, *scenes[name], args.spp, args.passes)
 
 

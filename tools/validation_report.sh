@@ -15,10 +15,13 @@ table="$out/time-to-error.md"
 grep -v '^#' scenes/validation/list.txt | while read -r name file rest; do
   [ -n "$name" ] || continue
   defines=()
+  mitsuba=(--mitsuba --mitsuba-variants scalar_rgb,llvm_ad_rgb)
   for kv in $rest; do [[ $kv == !* ]] || defines+=(-D "$kv"); done
+  # Mitsuba 3 cannot render the models whose reference radiant made itself.
+  [[ " $rest " == *" !radiant-ref "* ]] && mitsuba=()
   dir=$(mktemp -d)
   build/bin/radiant converge "$file" --ref "scenes/refs/$name.exr" --ref-var "scenes/refs/$name-var.exr" \
-    --budget "$budget" --mitsuba --mitsuba-variants scalar_rgb,llvm_ad_rgb -o "$dir" "${defines[@]}" > "$dir/log.txt"
+    --budget "$budget" "${mitsuba[@]}" -o "$dir" "${defines[@]}" > "$dir/log.txt"
   cp "$dir/converge.png" "$out/$name.png"
   grep ': relMSE 1e-2 in' "$dir/log.txt" | while IFS= read -r line; do
     who=${line%%:*}

@@ -5,6 +5,7 @@
 #include "radiant/plugin.h"
 #include "radiant/sampler.h"
 #include "radiant/scene.h"
+#include "radiant/warp.h"
 
 #include <cmath>
 #include <limits>
@@ -17,6 +18,15 @@ namespace radiant {
 constexpr bool NeeMis = false;
 #else
 constexpr bool NeeMis = true;
+#endif
+#ifdef RADIANT_TEST_COSINE_SAMPLING
+// Built only as `path_cosine`: paths continue in cosine-weighted directions weighted by eval,
+// and MIS uses that density, so the BSDFs' own sample and pdf are never called. A second
+// estimator of the same image for reflecting, non-delta BSDFs: it makes the references of the
+// scenes Mitsuba cannot render (tools/make_radiant_refs.sh).
+constexpr bool CosineSampling = true;
+#else
+constexpr bool CosineSampling = false;
 #endif
 
 class PathIntegrator final : public SamplingIntegrator {
@@ -75,14 +85,14 @@ public:
                 if (!em_weight.is_black()) {
                     Vector3f wo = si.to_local(ds.d);
                     Color f = bsdf->eval(ctx, si, wo);
-                    float w = ds.delta || !NeeMis ? 1 : mis(ds.pdf, bsdf->pdf(ctx, si, wo));
+                    float w = ds.delta || !NeeMis ? 1 : mis(ds.pdf, bsdf_pdf(*bsdf, si, wo));
                     L += beta * f * em_weight * w;
                 }
             }
 
             // Continue the path by sampling the BSDF.
             float u1 = sampler.next_1d();
-            auto [bs, weight] = bsdf->sample(ctx, si, u1, sampler.next_2d());
+            auto [bs, weight] = sample_bsdf(*bsdf, si, u1, sampler.next_2d());
             if (weight.is_black() || bs.pdf <= 0) break;
             beta *= weight;
             eta *= bs.eta;
@@ -102,6 +112,21 @@ public:
     }
 
 private:
+    static std::pair<BSDFSample, Color> sample_bsdf(const BSDF &bsdf, const SurfaceInteraction &si,
+                                                    float u1, Point2f u2) {
+        if (!CosineSampling) return bsdf.sample({}, si, u1, u2);
+        BSDFSample bs;
+        bs.wo = warp::square_to_cosine_hemisphere(u2);
+        bs.pdf = warp::square_to_cosine_hemisphere_pdf(bs.wo);
+        bs.sampled_flags = bsdf.flags() & Smooth;
+        if (!(bs.pdf > 0)) return {bs, {}};
+        return {bs, bsdf.eval({}, si, bs.wo) / bs.pdf};
+    }
+
+    static float bsdf_pdf(const BSDF &bsdf, const SurfaceInteraction &si, Vector3f wo) {
+        return CosineSampling ? warp::square_to_cosine_hemisphere_pdf(wo) : bsdf.pdf({}, si, wo);
+    }
+
     /// Power heuristic a^2 / (a^2 + b^2), from the ratio so that huge pdfs (a sample towards
     /// the emitter's own plane) cannot overflow into inf / inf.
     static float mis(float a, float b) {
