@@ -15,13 +15,20 @@ foreach(variant first second)
     LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests/plugins/${variant})
 endforeach()
 
-# The path tracer with a deliberate error, for the reference tests' power checks.
-add_library(test_path_nomis MODULE ${PROJECT_SOURCE_DIR}/integrators/path/path.cpp)
-target_link_libraries(test_path_nomis PRIVATE radiant::core)
-target_compile_definitions(test_path_nomis PRIVATE RADIANT_PLUGIN_NAME="path_nomis"
-  RADIANT_TEST_DROP_NEE_MIS)
-set_target_properties(test_path_nomis PROPERTIES OUTPUT_NAME path_nomis PREFIX "" SUFFIX ".so"
-  CXX_VISIBILITY_PRESET hidden LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests/plugins/broken)
+# Variants of the path tracer, compiled from its source with one definition into
+# tests/plugins/FOLDER/NAME.so.
+function(radiant_path_variant name define folder)
+  add_library(test_${name} MODULE ${PROJECT_SOURCE_DIR}/integrators/path/path.cpp)
+  target_link_libraries(test_${name} PRIVATE radiant::core)
+  target_compile_definitions(test_${name} PRIVATE RADIANT_PLUGIN_NAME="${name}" ${define})
+  set_target_properties(test_${name} PROPERTIES OUTPUT_NAME ${name} PREFIX "" SUFFIX ".so"
+    CXX_VISIBILITY_PRESET hidden LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests/plugins/${folder})
+endfunction()
+# A deliberate error, for the reference tests' power checks.
+radiant_path_variant(path_nomis RADIANT_TEST_DROP_NEE_MIS broken)
+# Cosine-weighted directions instead of the BSDF's samples: the second estimator that makes
+# the references of scenes Mitsuba cannot render (tools/make_radiant_refs.sh).
+radiant_path_variant(path_cosine RADIANT_TEST_COSINE_SAMPLING reference)
 
 # Whitted with the Fresnel weighting of its reflection/refraction split dropped.
 add_library(test_whitted_nofresnel MODULE ${PROJECT_SOURCE_DIR}/integrators/whitted/whitted.cpp)
@@ -31,16 +38,6 @@ target_compile_definitions(test_whitted_nofresnel PRIVATE RADIANT_PLUGIN_NAME="w
 set_target_properties(test_whitted_nofresnel PROPERTIES OUTPUT_NAME whitted_nofresnel PREFIX ""
   SUFFIX ".so" CXX_VISIBILITY_PRESET hidden
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests/plugins/broken)
-
-# The path tracer that samples cosine-weighted directions instead of asking the BSDF: the
-# second estimator that makes the references of scenes Mitsuba cannot render
-# (tools/make_radiant_refs.sh).
-add_library(test_path_cosine MODULE ${PROJECT_SOURCE_DIR}/integrators/path/path.cpp)
-target_link_libraries(test_path_cosine PRIVATE radiant::core)
-target_compile_definitions(test_path_cosine PRIVATE RADIANT_PLUGIN_NAME="path_cosine"
-  RADIANT_TEST_COSINE_SAMPLING)
-set_target_properties(test_path_cosine PROPERTIES OUTPUT_NAME path_cosine PREFIX "" SUFFIX ".so"
-  CXX_VISIBILITY_PRESET hidden LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests/plugins/reference)
 
 add_library(radiant-testlib STATIC common.cpp)
 target_link_libraries(radiant-testlib PUBLIC radiant::core radiant-check GTest::gtest Boost::headers)
