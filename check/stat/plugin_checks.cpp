@@ -143,7 +143,9 @@ std::vector<CheckResult> check_integrator(const std::string &name, const PluginC
     CompareOptions copts;
     copts.alpha = level;
     for (const RefScene &s : refs) {
-        std::string label = "reference scene " + s.name + " (Mitsuba 3)";
+        // !radiant-ref scenes use models Mitsuba 3 lacks; radiant made their references.
+        std::string label = "reference scene " + s.name +
+                            (s.flags.count("radiant-ref") ? " (radiant's own)" : " (Mitsuba 3)");
         try {
             Estimate e = render_reference_scene(root, s, {}, PathIntegratorTag,
                                                 fmt::format("<integrator type=\"{}\">", name),
