@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Runs `radiant converge --mitsuba` on every scene of scenes/validation/list.txt and writes
+# Runs `radiant converge --mitsuba` on every scene of scenes/validation/list.txt (with
+# `whitted` beside `path` on the !whitted scenes) and writes
 # the plots and the time-to-error table to docs/validation/ (needs the tools venv).
 #   bash tools/validation_report.sh [BUDGET_SECONDS]
 set -euo pipefail
@@ -19,9 +20,12 @@ grep -v '^#' scenes/validation/list.txt | while read -r name file rest; do
   for kv in $rest; do [[ $kv == !* ]] || defines+=(-D "$kv"); done
   # Mitsuba 3 cannot render the models whose reference radiant made itself.
   [[ " $rest " == *" !radiant-ref "* ]] && mitsuba=()
+  # Where Whitted's transport is exact, it is timed beside the path tracer.
+  integrators=()
+  [[ " $rest " == *" !whitted "* ]] && integrators=(--integrators path,whitted)
   dir=$(mktemp -d)
   build/bin/radiant converge "$file" --ref "scenes/refs/$name.exr" --ref-var "scenes/refs/$name-var.exr" \
-    --budget "$budget" "${mitsuba[@]}" -o "$dir" "${defines[@]}" > "$dir/log.txt"
+    --budget "$budget" "${mitsuba[@]}" "${integrators[@]}" -o "$dir" "${defines[@]}" > "$dir/log.txt"
   cp "$dir/converge.png" "$out/$name.png"
   grep ': relMSE 1e-2 in' "$dir/log.txt" | while IFS= read -r line; do
     who=${line%%:*}
