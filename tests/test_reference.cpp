@@ -50,7 +50,8 @@ const std::string &PathTag = test::PathIntegratorTag;
 /// The scene rendered at the test's spp and seed, with `from` replaced by `to`.
 Estimate render(const RefScene &s, const std::map<std::string, std::string> &defines = {},
                 const std::string &from = {}, const std::string &to = {}) {
-    return test::render_reference_scene(Root, s, defines, from, to, Spp, 1);
+    return test::render_reference_scene(Root, s, defines, from, to, s.test_spp ? s.test_spp : Spp,
+                                        1);
 }
 
 Estimate reference(const RefScene &s) {

@@ -31,7 +31,10 @@ def read_list():
             if "!radiant-ref" in line[2:]:
                 continue
             defines = [kv for kv in line[2:] if not kv.startswith("!")]
-            scenes[line[0]] = (line[1], dict(kv.split("=", 1) for kv in defines))
+            # !spp=N: the test renders N spp, so the reference takes 4N (default 4096).
+            spp = [int(kv[5:]) * 4 for kv in line[2:] if kv.startswith("!spp=")]
+            scenes[line[0]] = (line[1], dict(kv.split("=", 1) for kv in defines),
+                               spp[0] if spp else None)
     return scenes
 
 
@@ -71,7 +74,8 @@ def main():
     scenes = read_list()
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
     ap.add_argument("names", nargs="*", help="scenes to render (default: all)")
-    ap.add_argument("--spp", type=int, default=4096)
+    ap.add_argument("--spp", type=int, default=None,
+                    help="samples per pixel (default 4096, or 4x a scene's !spp=N)")
     ap.add_argument("--passes", type=int, default=64)
     args = ap.parse_args()
     mi.set_variant(VARIANT)
@@ -79,7 +83,8 @@ def main():
         if name not in scenes:
             raise SystemExit(f"unknown scene '{name}' (or one with a radiant-made reference); "
                              f"Mitsuba renders {', '.join(scenes)}")
-        render(name, *scenes[name], args.spp, args.passes)
+        file, defines, scene_spp = scenes[name]
+        render(name, file, defines, args.spp or scene_spp or 4096, args.passes)
 
 
 if __name__ == "__main__":

@@ -36,7 +36,9 @@ std::vector<RefScene> read_reference_list(const fs::path &root) {
         RefScene s;
         if (!(words >> s.name >> s.file)) continue;
         for (std::string kv; words >> kv;) {
-            if (kv[0] == '!')
+            if (kv.rfind("!spp=", 0) == 0)
+                s.test_spp = uint32_t(std::stoul(kv.substr(5)));
+            else if (kv[0] == '!')
                 s.flags.insert(kv.substr(1));
             else
                 s.defines[kv.substr(0, kv.find('='))] = kv.substr(kv.find('=') + 1);

@@ -19,6 +19,9 @@ struct RefScene {
     std::map<std::string, std::string> defines;
     /// Words after '!' in the list: whitted, mis-blind, speed-only, ...
     std::set<std::string> flags;
+    /// Samples per pixel of the reference test (!spp=N in the list; 0: the suite's default),
+    /// for scenes too noisy for the power checks at the default.
+    uint32_t test_spp = 0;
 };
 
 /// The folder holding scenes/validation and scenes/refs: the source tree, or share/radiant

@@ -105,7 +105,7 @@ CompareResult compare(const Estimate &test, const Estimate &ref, const CompareOp
     res.difference.data.resize(n);
 
     size_t passed = 0;
-    double sum_d = 0, sum_var = 0, sum_r = 0, sq = 0;
+    double sum_d = 0, sum_var = 0, sum_r = 0, sq = 0, pixel_sd = 0;
     for (size_t i = 0; i < n; ++i) {
         double d = double(x.data[i]) - r.data[i];
         double vr = ref.variance_of_mean[i], vx = welch ? test.variance_of_mean[i] : 0;
@@ -132,7 +132,12 @@ CompareResult compare(const Estimate &test, const Estimate &ref, const CompareOp
         passed += p > level;
         res.p_values.data[i / 3] = std::min(res.p_values.data[i / 3], float(p));
         res.difference.data[i] = float(d);
-        sum_d += d, sum_var += var, sum_r += r.data[i], sq += d * d;
+        sum_d += d, sum_r += r.data[i], sq += d * d;
+        // A pixel's channels come from the same paths and are positively correlated, and only
+        // their own variances are known: the pixel's sum gets the bound of full correlation,
+        // (sum of standard deviations)^2, so that the global test keeps its level.
+        pixel_sd += std::sqrt(std::max(var, 0.0));
+        if (i % 3 == 2) sum_var += pixel_sd * pixel_sd, pixel_sd = 0;
     }
     res.mse = sq / double(n);
     res.relmse = relmse(x, r);
