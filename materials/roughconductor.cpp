@@ -18,23 +18,34 @@ public:
         m_flags = GlossyReflection;
     }
 
-    std::pair<BSDFSample, Color> sample(const BSDFContext &ctx, const SurfaceInteraction &si, float,
+    std::pair<BSDFSample, Color> sample(const BSDFContext &, const SurfaceInteraction &si, float,
                                         Point2f u) const override {
         BSDFSample bs;
         if (si.wi.z <= 0) return {bs, {}};
-        Vector3f m = m_roughness.at(si).sample(si.wi, u);
+        // One lookup of the (possibly textured) roughness serves sampling, pdf and eval.
+        MicrofacetDistribution distr = m_roughness.at(si);
+        Vector3f m = distr.sample(si.wi, u);
         bs.wo = m * (2 * dot(si.wi, m)) - si.wi;
         if (bs.wo.z <= 0) return {bs, {}};
-        bs.pdf = pdf(ctx, si, bs.wo);
+        bs.pdf = pdf_with(distr, si, bs.wo);
         bs.sampled_flags = GlossyReflection;
         if (!(bs.pdf > 0)) return {bs, {}};
-        return {bs, eval(ctx, si, bs.wo) / bs.pdf};
+        return {bs, eval_with(distr, si, bs.wo) / bs.pdf};
     }
 
     Color eval(const BSDFContext &, const SurfaceInteraction &si, Vector3f wo) const override {
+        return eval_with(m_roughness.at(si), si, wo);
+    }
+
+    float pdf(const BSDFContext &, const SurfaceInteraction &si, Vector3f wo) const override {
+        return pdf_with(m_roughness.at(si), si, wo);
+    }
+
+private:
+    Color eval_with(const MicrofacetDistribution &distr, const SurfaceInteraction &si,
+                    Vector3f wo) const {
         if (si.wi.z <= 0 || wo.z <= 0) return {};
         Vector3f m = normalize(si.wi + wo);
-        MicrofacetDistribution distr = m_roughness.at(si);
         float d = distr.D(m);
         if (d == 0) return {};
         // f cos(theta_o) = F D G / (4 cos(theta_i)).
@@ -44,16 +55,16 @@ public:
                (d * g / (4 * si.wi.z));
     }
 
-    float pdf(const BSDFContext &, const SurfaceInteraction &si, Vector3f wo) const override {
+    float pdf_with(const MicrofacetDistribution &distr, const SurfaceInteraction &si,
+                   Vector3f wo) const {
         if (si.wi.z <= 0 || wo.z <= 0) return 0;
         Vector3f m = normalize(si.wi + wo);
         float dwo = dot(wo, m);
         if (dwo <= 0) return 0;
         // The reflection's Jacobian: d(omega_m) / d(omega_o) = 1 / (4 (wo . m)).
-        return m_roughness.at(si).pdf(si.wi, m) / (4 * dwo);
+        return distr.pdf(si.wi, m) / (4 * dwo);
     }
 
-private:
     Roughness m_roughness;
     std::shared_ptr<Texture> m_eta, m_k;
     std::shared_ptr<Texture> m_specular;
