@@ -242,7 +242,8 @@ std::vector<CheckResult> check_emitter(const std::string &name, const PluginChec
 } // namespace
 
 std::vector<CheckResult> check_plugin(const std::string &name, const PluginCheckOptions &opts) {
-    switch (PluginRegistry::instance().find(name).kind) {
+    const PluginKind kind = PluginRegistry::instance().find(name).kind;
+    switch (kind) {
     case PluginKind::BSDF:
         return check_bsdf(name, opts);
     case PluginKind::Integrator:
@@ -251,8 +252,7 @@ std::vector<CheckResult> check_plugin(const std::string &name, const PluginCheck
         return check_emitter(name, opts);
     default:
         return {{"checks for this kind of plugin", "skip",
-                 std::string("none yet for <") +
-                     kind_tag(PluginRegistry::instance().find(name).kind) + ">"}};
+                 std::string("none yet for <") + kind_tag(kind) + ">"}};
     }
 }
 
