@@ -15,6 +15,16 @@ foreach(variant first second)
     LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests/plugins/${variant})
 endforeach()
 
+# Bad plugins for tests/bad/cases.txt: a library without the entry point, and a plugin whose
+# constructor throws.
+add_library(test_not_a_plugin MODULE plugins/not_a_plugin.cpp)
+add_library(test_throwing MODULE plugins/throwing.cpp)
+target_link_libraries(test_throwing PRIVATE radiant::core)
+set_target_properties(test_not_a_plugin PROPERTIES OUTPUT_NAME notaplugin)
+set_target_properties(test_throwing PROPERTIES OUTPUT_NAME throwing)
+set_target_properties(test_not_a_plugin test_throwing PROPERTIES PREFIX "" SUFFIX ".so"
+  LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests/plugins/bad)
+
 # Variants of the path tracer, compiled from its source with one definition into
 # tests/plugins/FOLDER/NAME.so.
 function(radiant_path_variant name define folder)
@@ -55,7 +65,7 @@ function(radiant_test name)
   get_property(plugins GLOBAL PROPERTY RADIANT_PLUGINS)
   add_dependencies(${name} radiant test_bad_abi test_probe_first test_probe_second test_path_nomis
     test_whitted_nofresnel
-    test_path_cosine
+    test_path_cosine test_not_a_plugin test_throwing
     ${plugins})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
@@ -86,5 +96,6 @@ add_test(NAME sdk.InstallBuildTemplateAndTestPlugins
           ${CMAKE_BINARY_DIR}/tests/output/sdk)
 radiant_test(test_dielectrics)
 radiant_test(test_wrappers)
+radiant_test(test_bad_inputs)
 radiant_test(test_textures)
 radiant_test(test_classic)

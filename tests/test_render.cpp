@@ -55,15 +55,16 @@ TEST(Render, EmptySceneIsBlack) {
 }
 
 TEST(Render, DegenerateTrianglesAreDroppedNotRendered) {
-    // Face 2 has zero area, face 3 a NaN vertex; only face 1 survives.
+    // Face 2 repeats a vertex and face 3 is a sliver of zero area; only face 1 survives. (A
+    // NaN vertex refuses the mesh: tests/bad/cases.txt.)
     std::string obj = test::write_temp("degenerate.obj", R"(v -1 -1 0
 v 1 -1 0
 v 1 1 0
 v 2 2 0
-v nan 0 0
+v 3 3 0
 f 1 2 3
 f 1 1 2
-f 1 2 5
+f 3 4 5
 )");
     auto objs =
         load_scene_string(test::scene_xml(R"(<shape type="obj"><string name="filename" value=")" +

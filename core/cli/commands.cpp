@@ -37,6 +37,13 @@ int render(const RenderArgs &args) {
             throw Error(fmt::format("cannot write '{}': the format must be .exr, .png or .jpg",
                                     out.string()));
         display |= ext != ".exr";
+        fs::path folder = out.parent_path().empty() ? fs::path(".") : out.parent_path();
+        if (!fs::is_directory(folder))
+            throw Error(fmt::format("cannot write '{}': folder '{}' does not exist", out.string(),
+                                    folder.string()));
+        if (access(folder.c_str(), W_OK) != 0)
+            throw Error(fmt::format("cannot write '{}': folder '{}' is not writable", out.string(),
+                                    folder.string()));
     }
     auto views = display ? display_views() : std::vector<std::string>{args.view};
     if (std::find(views.begin(), views.end(), args.view) == views.end())

@@ -20,7 +20,11 @@ static ParserOptions parse_defines(const std::vector<std::string> &defines, Pars
         size_t eq = d.find('=');
         if (eq == std::string::npos || eq == 0)
             throw Error(fmt::format("-D expects name=value, got '{}'", d));
-        o.defines[d.substr(0, eq)] = d.substr(eq + 1);
+        std::string name = d.substr(0, eq), value = d.substr(eq + 1);
+        auto [it, inserted] = o.defines.emplace(name, value);
+        if (!inserted && it->second != value)
+            throw Error(fmt::format("-D {} is given twice with different values ('{}' and '{}')",
+                                    name, it->second, value));
     }
     return o;
 }
@@ -109,12 +113,28 @@ int main(int argc, char **argv) {
                             "Integrators: spp of the reference scenes (default 256, 0 skips)");
     test_plugin->add_option("--plugin-path", plugin_path)->take_all();
 
-    CLI11_PARSE(app, argc, argv);
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::CallForHelp &e) {
+        return app.exit(e);
+    } catch (const CLI::CallForAllHelp &e) {
+        return app.exit(e);
+    } catch (const CLI::ParseError &e) {
+        std::fprintf(stderr, "radiant: error: %s (see radiant --help)\n", e.what());
+        return 1;
+    }
     try {
         std::vector<std::filesystem::path> paths(plugin_path.begin(), plugin_path.end());
         PluginRegistry::instance().set_search_path(paths);
         PluginRegistry::instance().set_lenient(lenient);
         if (render->parsed()) {
+            if (render->count("--spp") && ra.parser.spp < 1)
+                throw Error(fmt::format("--spp must be at least 1, got {}", ra.parser.spp));
+            if (render->count("--seed") && ra.parser.seed < 0)
+                throw Error(fmt::format("--seed must be 0 or more, got {}", ra.parser.seed));
+            if (ra.threads < 0)
+                throw Error(
+                    fmt::format("--threads must be 0 (every core) or more, got {}", ra.threads));
             ra.parser = parse_defines(defines, ra.parser);
             ra.outputs.assign(outputs.begin(), outputs.end());
             return cli::render(ra);

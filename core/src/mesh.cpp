@@ -9,8 +9,13 @@ Mesh::Mesh(const Properties &props) : Shape(props) {}
 void Mesh::set_geometry(TriangleMesh mesh, const Transform &to_world, bool flip_normals) {
     m_flip = flip_normals;
     m_positions.resize(mesh.positions.size());
-    for (size_t i = 0; i < mesh.positions.size(); ++i)
+    // A non-finite vertex is a broken file, not a degenerate triangle: refuse it.
+    for (size_t i = 0; i < mesh.positions.size(); ++i) {
         m_positions[i] = to_world.apply_point(mesh.positions[i]);
+        if (!all_finite(m_positions[i]))
+            fail("vertex {} is not finite ({}, {}, {}) in the mesh's own coordinates", i,
+                 mesh.positions[i].x, mesh.positions[i].y, mesh.positions[i].z);
+    }
     if (!mesh.normals.empty()) {
         if (mesh.normals.size() != mesh.positions.size())
             fail("mesh has {} normals for {} vertices", mesh.normals.size(), mesh.positions.size());
@@ -34,19 +39,15 @@ void Mesh::set_geometry(TriangleMesh mesh, const Transform &to_world, bool flip_
                  a.per_face() ? "faces" : "vertices", a.channels);
 
     // Keep only triangles that can be hit and sampled; Embree and the area table need that.
-    size_t dropped_nan = 0, dropped_area = 0;
+    size_t dropped_area = 0;
     std::vector<float> areas;
     std::vector<size_t> kept;
     m_indices.clear();
     for (size_t f = 0; f + 2 < mesh.indices.size(); f += 3) {
         uint32_t i0 = mesh.indices[f], i1 = mesh.indices[f + 1], i2 = mesh.indices[f + 2];
         if (i0 >= m_positions.size() || i1 >= m_positions.size() || i2 >= m_positions.size())
-            fail("mesh face {} has a vertex index out of range", f / 3);
+            fail("face {} has a vertex index out of range", f / 3);
         Point3f p0 = m_positions[i0], p1 = m_positions[i1], p2 = m_positions[i2];
-        if (!all_finite(p0) || !all_finite(p1) || !all_finite(p2)) {
-            ++dropped_nan;
-            continue;
-        }
         float area = 0.5f * norm(cross(p1 - p0, p2 - p0));
         if (!(area > 0) || !std::isfinite(area)) {
             ++dropped_area;
@@ -57,9 +58,7 @@ void Mesh::set_geometry(TriangleMesh mesh, const Transform &to_world, bool flip_
         areas.push_back(area);
         m_bbox.expand(p0), m_bbox.expand(p1), m_bbox.expand(p2);
     }
-    if (dropped_nan + dropped_area > 0)
-        warn("mesh: dropped {} triangle(s) with non-finite vertices and {} with zero area",
-             dropped_nan, dropped_area);
+    if (dropped_area > 0) warn("mesh: dropped {} triangle(s) with zero area", dropped_area);
     m_area_distr = DiscreteDistribution(areas);
     m_area = m_area_distr.sum();
     m_attributes = std::move(mesh.attributes);

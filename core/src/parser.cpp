@@ -213,6 +213,13 @@ private:
             } else if (tag == "include") {
                 check_attributes(f, c, {"filename"});
                 fs::path file = resolve((*this)(f, c, "filename"));
+                fs::path self = fs::weakly_canonical(f.name);
+                if (fs::weakly_canonical(file) == self ||
+                    std::find(m_including.begin(), m_including.end(), fs::weakly_canonical(file)) !=
+                        m_including.end())
+                    throw Error(
+                        fmt::format("<include> cycle: '{}' is already being read", file.string()),
+                        f.loc(c));
                 std::ifstream in(file, std::ios::binary);
                 if (!in)
                     throw Error(fmt::format("cannot read included file '{}'", file.string()),
@@ -222,7 +229,9 @@ private:
                 pugi::xml_node r = inc.doc.document_element();
                 if (std::string(r.name()) != "scene")
                     throw Error("an included file must have a <scene> root", inc.loc(r));
+                m_including.push_back(self);
                 parse_scene_children(inc, r);
+                m_including.pop_back();
             } else if (kind_from_tag(tag, kind)) {
                 add_top_level(f, c, kind, parse_object(f, c, kind));
             } else {
@@ -301,6 +310,8 @@ private:
     std::map<std::string, std::string> m_params;
     std::map<std::string, ObjectPtr> m_ids;
     std::vector<fs::path> m_search;
+    /// Files whose <include>s are being read, outermost first (to report cycles).
+    std::vector<fs::path> m_including;
     std::vector<std::unique_ptr<File>> m_files;
     std::shared_ptr<BSDF> m_default_bsdf[2];
     SceneObjects m_scene;

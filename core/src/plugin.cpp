@@ -138,6 +138,8 @@ ObjectPtr PluginRegistry::create(const std::string &name, PluginKind kind, const
     } catch (const Error &e) {
         if (!e.location().empty() || !e.plugin().empty()) throw;
         throw Error(e.message(), props.location(), name);
+    } catch (const std::exception &e) {
+        throw Error(e.what(), props.location(), name);
     }
     obj->set_identity(name, id);
     props.check_unused(m_lenient || lenient, [](const std::string &msg) { warn("{}", msg); });

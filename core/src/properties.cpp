@@ -2,6 +2,7 @@
 #include "radiant/texture.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace radiant {
 
@@ -90,9 +91,16 @@ float Properties::get_float(const std::string &name, std::optional<float> def) c
 Color Properties::get_color(const std::string &name, std::optional<Color> def) const {
     const Property *p = find(name);
     if (!p && def) return *def;
-    if (p && (p->type == PropertyType::Float || p->type == PropertyType::Integer))
-        return Color(get_float(name));
-    return std::get<Color>(require(name, PropertyType::Color).value);
+    Color c = p && (p->type == PropertyType::Float || p->type == PropertyType::Integer)
+                  ? Color(get_float(name))
+                  : std::get<Color>(require(name, PropertyType::Color).value);
+    // No colour (reflectance, radiance, IOR) is meaningful below zero; Mitsuba renders such
+    // values as something else without a word.
+    if (!(c.r >= 0 && c.g >= 0 && c.b >= 0 && std::isfinite(c.r + c.g + c.b)))
+        throw Error(fmt::format("'{}' must be finite and non-negative, got ({}, {}, {})", name, c.r,
+                                c.g, c.b),
+                    p->loc, m_plugin);
+    return c;
 }
 
 std::shared_ptr<Texture> Properties::get_texture(const std::string &name,

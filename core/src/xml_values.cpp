@@ -64,7 +64,10 @@ Transform parse_transform(const File &f, pugi::xml_node node, const AttrReader &
             op = Transform::translate(vec3(f, c, 0, attr));
         } else if (tag == "scale") {
             check_attributes(f, c, {"value", "x", "y", "z"});
-            op = Transform::scale(vec3(f, c, 1, attr));
+            Vector3f v = vec3(f, c, 1, attr);
+            if (v.x == 0 || v.y == 0 || v.z == 0)
+                throw Error("a scale by zero makes the transform singular", f.loc(c));
+            op = Transform::scale(v);
         } else if (tag == "rotate") {
             check_attributes(f, c, {"value", "x", "y", "z", "angle"});
             auto angle = numbers(f, c, attr(f, c, "angle"));

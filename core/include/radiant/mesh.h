@@ -32,8 +32,8 @@ public:
     float bytes_per_triangle() const;
 
 protected:
-    /// Takes object-space geometry and moves it to world space with `to_world`. Drops (with one
-    /// warning) triangles that have a non-finite vertex or zero area. Normals and UVs may be
+    /// Takes object-space geometry and moves it to world space with `to_world`. Throws on a
+    /// non-finite vertex; drops (with one warning) triangles of zero area. Normals and UVs may be
     /// empty; `flip_normals` reverses the orientation. Face attributes follow the triangles kept.
     void set_geometry(TriangleMesh mesh, const Transform &to_world, bool flip_normals);
 
