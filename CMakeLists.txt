@@ -49,6 +49,7 @@ install(FILES ${CMAKE_BINARY_DIR}/cmake/radiantConfig.cmake
 
 # The validation scenes and their Mitsuba references, for `radiant test-plugin` on integrators.
 install(DIRECTORY scenes DESTINATION share/radiant)
+install(DIRECTORY tests/hard DESTINATION share/radiant/tests)
 
 option(RADIANT_BENCHMARKS "Build the benchmark program (Google Benchmark)" ON)
 if(RADIANT_BENCHMARKS)
@@ -61,3 +62,6 @@ if(RADIANT_TESTS)
   find_package(GTest REQUIRED)
   add_subdirectory(tests)
 endif()
+
+# Fuzz targets and their regression replays (see docs/robustness.md).
+add_subdirectory(fuzz)

@@ -97,5 +97,6 @@ add_test(NAME sdk.InstallBuildTemplateAndTestPlugins
 radiant_test(test_dielectrics)
 radiant_test(test_wrappers)
 radiant_test(test_bad_inputs)
+radiant_test(test_hard)
 radiant_test(test_textures)
 radiant_test(test_classic)

@@ -28,7 +28,8 @@ def read_list():
     for line in (ROOT / "scenes/validation/list.txt").read_text().splitlines():
         line = line.split("#")[0].split()
         if line:
-            if "!radiant-ref" in line[2:]:
+            # !ref=NAME shares another scene's reference.
+            if "!radiant-ref" in line[2:] or any(kv.startswith("!ref=") for kv in line[2:]):
                 continue
             defines = [kv for kv in line[2:] if not kv.startswith("!")]
             # !spp=N: the test renders N spp, so the reference takes 4N (default 4096).

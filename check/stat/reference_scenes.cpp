@@ -38,6 +38,8 @@ std::vector<RefScene> read_reference_list(const fs::path &root) {
         for (std::string kv; words >> kv;) {
             if (kv.rfind("!spp=", 0) == 0)
                 s.test_spp = uint32_t(std::stoul(kv.substr(5)));
+            else if (kv.rfind("!ref=", 0) == 0)
+                s.reference = kv.substr(5);
             else if (kv[0] == '!')
                 s.flags.insert(kv.substr(1));
             else
@@ -77,8 +79,9 @@ Estimate render_reference_scene(const fs::path &root, const RefScene &s,
 }
 
 Estimate read_reference(const fs::path &root, const RefScene &s) {
-    return read_estimate((root / "scenes/refs" / (s.name + ".exr")).string(),
-                         (root / "scenes/refs" / (s.name + "-var.exr")).string(), 0);
+    const std::string &name = s.reference.empty() ? s.name : s.reference;
+    return read_estimate((root / "scenes/refs" / (name + ".exr")).string(),
+                         (root / "scenes/refs" / (name + "-var.exr")).string(), 0);
 }
 
 } // namespace radiant::test

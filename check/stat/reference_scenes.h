@@ -22,6 +22,9 @@ struct RefScene {
     /// Samples per pixel of the reference test (!spp=N in the list; 0: the suite's default),
     /// for scenes too noisy for the power checks at the default.
     uint32_t test_spp = 0;
+    /// Another scene whose reference this one shares (!ref=NAME), for an image that must
+    /// equal another's; empty: its own.
+    std::string reference;
 };
 
 /// The folder holding scenes/validation and scenes/refs: the source tree, or share/radiant

@@ -1,0 +1,21 @@
+# Fuzz targets. With RADIANT_FUZZ=ON (clang; the `fuzz` preset, tools/fuzz.sh) each target is
+# also built for libFuzzer as fuzz_NAME. Every build has replay_NAME, a plain program that runs
+# a target on files; the tests replay every input in fuzz/regressions/NAME with it.
+option(RADIANT_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
+get_property(plugins GLOBAL PROPERTY RADIANT_PLUGINS)
+foreach(target scene_xml mesh image)
+  set(sources ${target}.cpp fuzz_target.cpp)
+  if(RADIANT_FUZZ)
+    add_executable(fuzz_${target} ${sources})
+    target_link_libraries(fuzz_${target} PRIVATE radiant::core)
+    target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
+    add_dependencies(fuzz_${target} ${plugins})
+  endif()
+  add_executable(replay_${target} ${sources} replay_main.cpp)
+  target_link_libraries(replay_${target} PRIVATE radiant::core)
+  add_dependencies(replay_${target} ${plugins})
+  if(RADIANT_TESTS)
+    file(GLOB inputs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${target}/*)
+    add_test(NAME fuzz.replay_${target} COMMAND replay_${target} ${inputs})
+  endif()
+endforeach()

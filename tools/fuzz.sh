@@ -1,0 +1,48 @@
+#!/usr/bin/env bash
+# Builds the libFuzzer targets with ASan + UBSan (clang, CMake preset `fuzz`, in build-fuzz/)
+# and runs each for SECONDS (default 1200), seeded from the project's scenes, meshes and
+# images plus fuzz/regressions. Findings land in build-fuzz/fuzz-work/TARGET/; copy each crash
+# input into fuzz/regressions/TARGET/ once it is fixed, so that the test suite replays it.
+# Usage: tools/fuzz.sh [SECONDS] [TARGET...]   (targets: scene_xml mesh image)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+seconds=${1:-1200}
+shift || true
+targets=("$@")
+[ ${#targets[@]} -gt 0 ] || targets=(scene_xml mesh image)
+
+if ! command -v clang++ >/dev/null; then
+  sudo=""
+  [ "$(id -u)" -eq 0 ] || sudo="sudo"
+  $sudo apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq clang
+fi
+cmake --preset fuzz >/dev/null
+cmake --build --preset fuzz
+
+# Seeds: each target's input is a selector byte (even/odd) and a file.
+seed() { # target selector file
+  local dir=build-fuzz/fuzz-work/$1/corpus
+  { printf "\\x$(printf %02x "$2")"; cat "$3"; } >"$dir/$(basename "$3")"
+}
+for t in "${targets[@]}"; do
+  work=build-fuzz/fuzz-work/$t
+  mkdir -p "$work/corpus"
+  case $t in
+    scene_xml) find scenes -name "*.xml" -exec cp {} "$work/corpus/" \; ;;
+    mesh) for f in scenes/meshes/*.ply tests/bad/data/*.ply; do seed mesh 0 "$f"; done
+          for f in scenes/meshes/*.obj tests/bad/data/*.obj; do seed mesh 1 "$f"; done ;;
+    image) for f in scenes/textures/*.exr tests/bad/data/*.exr; do seed image 0 "$f"; done
+           for f in scenes/textures/*.png tests/bad/data/*.png; do seed image 1 "$f"; done ;;
+  esac
+  cp fuzz/regressions/"$t"/* "$work/corpus/" 2>/dev/null || true
+  echo "fuzz: $t for $seconds s"
+  build-fuzz/bin/fuzz_"$t" "$work/corpus" -max_total_time="$seconds" -rss_limit_mb=4096 \
+    -max_len=65536 -timeout=30 -print_final_stats=1 -artifact_prefix="$work/" \
+    >"$work/log.txt" 2>&1 || true
+  execs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$work/log.txt" | grep -o '[0-9]*$' || echo 0)
+  found=$(find "$work" -maxdepth 1 -name 'crash-*' -o -maxdepth 1 -name 'leak-*' \
+    -o -maxdepth 1 -name 'oom-*' -o -maxdepth 1 -name 'timeout-*' | wc -l)
+  echo "fuzz: $t: $seconds s, ${execs:-0} executions, $found finding(s) (see $work)" |
+    tee -a build-fuzz/fuzz-work/summary.txt
+done
