@@ -37,12 +37,14 @@ for t in "${targets[@]}"; do
   esac
   cp fuzz/regressions/"$t"/* "$work/corpus/" 2>/dev/null || true
   echo "fuzz: $t for $seconds s"
-  build-fuzz/bin/fuzz_"$t" "$work/corpus" -max_total_time="$seconds" -rss_limit_mb=4096 \
-    -max_len=65536 -timeout=30 -print_final_stats=1 -artifact_prefix="$work/" \
-    >"$work/log.txt" 2>&1 || true
-  execs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$work/log.txt" | grep -o '[0-9]*$' || echo 0)
-  found=$(find "$work" -maxdepth 1 -name 'crash-*' -o -maxdepth 1 -name 'leak-*' \
-    -o -maxdepth 1 -name 'oom-*' -o -maxdepth 1 -name 'timeout-*' | wc -l)
+  # Fork mode keeps fuzzing after a finding, so one run reports all it finds.
+  LSAN_OPTIONS=suppressions=$PWD/tools/lsan.supp \
+    build-fuzz/bin/fuzz_"$t" "$work/corpus" -fork=1 -ignore_crashes=1 -ignore_ooms=1 \
+    -ignore_timeouts=1 -max_total_time="$seconds" -rss_limit_mb=4096 -max_len=65536 \
+    -timeout=30 -artifact_prefix="$work/" >"$work/log.txt" 2>&1 || true
+  execs=$(grep -o '^#[0-9]*' "$work/log.txt" | tail -1 | tr -d '#')
+  found=$(find "$work" -maxdepth 1 \( -name 'crash-*' -o -name 'leak-*' -o -name 'oom-*' \
+    -o -name 'timeout-*' \) | wc -l)
   echo "fuzz: $t: $seconds s, ${execs:-0} executions, $found finding(s) (see $work)" |
     tee -a build-fuzz/fuzz-work/summary.txt
 done

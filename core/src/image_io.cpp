@@ -117,6 +117,13 @@ Image read_image(const fs::path &file) {
     if (!in)
         throw Error(fmt::format("cannot read image '{}': {}", file.string(), OIIO::geterror()));
     const OIIO::ImageSpec &spec = in->spec();
+    // A corrupt header must not ask for terabytes: 2^29 values (2 GiB of floats) is far beyond
+    // any texture or environment map.
+    if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0 ||
+        double(spec.width) * spec.height * spec.nchannels > double(1 << 29))
+        throw Error(fmt::format("cannot read image '{}': its size {}x{} with {} channel(s) is "
+                                "invalid or too large",
+                                file.string(), spec.width, spec.height, spec.nchannels));
     Image img;
     img.width = spec.width, img.height = spec.height;
     img.channels = spec.channelnames;

@@ -2,6 +2,7 @@
 #include "radiant/logging.h"
 
 #include <bit>
+#include <cmath>
 #include <cstring>
 #include <fstream>
 #include <map>
@@ -233,7 +234,10 @@ void read_row(ValueReader &r, const Element &e, std::vector<double> &row,
         if (int(i) == list_prop) list.clear();
         for (double k = 0; k < n; ++k) {
             double v = r.read(p.type);
-            if (int(i) == list_prop) list.push_back(uint32_t(v));
+            if (int(i) != list_prop) continue;
+            if (!(v >= 0 && v < 4294967296.0) || v != std::floor(v))
+                fail("vertex index {} is not a non-negative integer", v);
+            list.push_back(uint32_t(v));
         }
     }
 }

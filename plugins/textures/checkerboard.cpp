@@ -14,7 +14,7 @@ public:
         m_color1 = props.get_texture("color1", Color(0.2f));
         // Mitsuba keeps rows x, y and columns x, y, translation of the 4x4 transform, so a
         // <translate> moves the pattern (and a 3x3 <matrix> loses its last column, as there).
-        const Matrix4 &m = props.get_transform("to_uv", Transform()).matrix();
+        Matrix4 m = props.get_transform("to_uv", Transform()).matrix();
         for (int r = 0; r < 2; ++r)
             for (int c = 0; c < 3; ++c) m_to_uv[r][c] = float(m.m[r][c == 2 ? 3 : c]);
     }
