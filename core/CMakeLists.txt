@@ -6,6 +6,7 @@ add_library(radiant-core SHARED
   src/film.cpp
   src/image_io.cpp
   src/integrator.cpp
+  src/medium.cpp
   src/mesh.cpp
   src/object.cpp
   src/parser.cpp

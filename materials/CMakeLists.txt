@@ -7,6 +7,7 @@ target_link_libraries(radiant-materials PUBLIC radiant::core)
 target_include_directories(radiant-materials PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 
 radiant_add_plugin(diffuse SOURCES diffuse.cpp)
+radiant_add_plugin(null SOURCES null.cpp)
 radiant_add_plugin(conductor SOURCES conductor.cpp LIBS radiant-materials)
 radiant_add_plugin(dielectric SOURCES dielectric.cpp LIBS radiant-materials)
 radiant_add_plugin(roughconductor SOURCES roughconductor.cpp LIBS radiant-materials)

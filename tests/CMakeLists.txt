@@ -49,6 +49,16 @@ set_target_properties(test_whitted_nofresnel PROPERTIES OUTPUT_NAME whitted_nofr
   SUFFIX ".so" CXX_VISIBILITY_PRESET hidden
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests/plugins/broken)
 
+# volpath tracking homogeneous media as heterogeneous ones (delta and ratio tracking), to check
+# those estimators against the analytic transmittance.
+add_library(test_volpath_tracking MODULE ${PROJECT_SOURCE_DIR}/integrators/volpath/volpath.cpp)
+target_link_libraries(test_volpath_tracking PRIVATE radiant::core)
+target_compile_definitions(test_volpath_tracking PRIVATE RADIANT_PLUGIN_NAME="volpath_tracking"
+  RADIANT_TEST_TRACKING)
+set_target_properties(test_volpath_tracking PROPERTIES OUTPUT_NAME volpath_tracking PREFIX ""
+  SUFFIX ".so" CXX_VISIBILITY_PRESET hidden
+  LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests/plugins/reference)
+
 add_library(radiant-testlib STATIC common.cpp)
 target_link_libraries(radiant-testlib PUBLIC radiant::core radiant-check GTest::gtest Boost::headers)
 target_include_directories(radiant-testlib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
@@ -65,7 +75,7 @@ function(radiant_test name)
   get_property(plugins GLOBAL PROPERTY RADIANT_PLUGINS)
   add_dependencies(${name} radiant test_bad_abi test_probe_first test_probe_second test_path_nomis
     test_whitted_nofresnel
-    test_path_cosine test_not_a_plugin test_throwing
+    test_path_cosine test_not_a_plugin test_throwing test_volpath_tracking
     ${plugins})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
@@ -100,3 +110,4 @@ radiant_test(test_bad_inputs)
 radiant_test(test_hard)
 radiant_test(test_textures)
 radiant_test(test_classic)
+radiant_test(test_media)

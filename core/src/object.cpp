@@ -5,7 +5,7 @@
 
 namespace radiant {
 
-static const std::array<std::pair<PluginKind, const char *>, 9> kind_tags = {{
+static const std::array<std::pair<PluginKind, const char *>, 11> kind_tags = {{
     {PluginKind::Integrator, "integrator"},
     {PluginKind::Sensor, "sensor"},
     {PluginKind::Film, "film"},
@@ -15,6 +15,8 @@ static const std::array<std::pair<PluginKind, const char *>, 9> kind_tags = {{
     {PluginKind::BSDF, "bsdf"},
     {PluginKind::Emitter, "emitter"},
     {PluginKind::Texture, "texture"},
+    {PluginKind::Medium, "medium"},
+    {PluginKind::PhaseFunction, "phase"},
 }};
 
 const char *kind_tag(PluginKind kind) {

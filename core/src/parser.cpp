@@ -265,6 +265,8 @@ private:
         }
         case PluginKind::BSDF:
         case PluginKind::Texture:
+        case PluginKind::Medium:
+        case PluginKind::PhaseFunction:
             if (obj->id().empty())
                 throw Error(
                     fmt::format("a top-level <{}> needs an id to be referenced", kind_tag(kind)),

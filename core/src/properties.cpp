@@ -137,6 +137,19 @@ std::vector<ObjectPtr> Properties::take_objects(PluginKind kind) const {
     return out;
 }
 
+std::vector<std::pair<std::string, ObjectPtr>>
+Properties::take_named_objects(PluginKind kind) const {
+    std::vector<std::pair<std::string, ObjectPtr>> out;
+    for (const Property &p : m_entries) {
+        if (p.type != PropertyType::Object) continue;
+        const ObjectPtr &obj = std::get<ObjectPtr>(p.value);
+        if (obj->kind() != kind) continue;
+        p.used = true;
+        out.emplace_back(p.name, obj);
+    }
+    return out;
+}
+
 std::vector<ObjectPtr> Properties::take_objects_by_name(PluginKind kind) const {
     std::vector<const Property *> found;
     for (const Property &p : m_entries)

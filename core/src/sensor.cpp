@@ -1,4 +1,5 @@
 #include "radiant/sensor.h"
+#include "radiant/medium.h"
 #include "radiant/plugin.h"
 
 namespace radiant {
@@ -11,6 +12,10 @@ Sensor::Sensor(const Properties &props) {
     for (auto &obj : props.take_objects(PluginKind::Sampler)) {
         if (m_sampler) throw props.error("", "a sensor takes at most one <sampler>");
         m_sampler = std::static_pointer_cast<Sampler>(obj);
+    }
+    for (auto &obj : props.take_objects(PluginKind::Medium)) {
+        if (m_medium) throw props.error("", "a sensor takes at most one <medium>");
+        m_medium = std::static_pointer_cast<Medium>(obj);
     }
     // Mitsuba's defaults when the file names none.
     auto &reg = PluginRegistry::instance();

@@ -1,6 +1,7 @@
 #include "radiant/shape.h"
 #include "radiant/bsdf.h"
 #include "radiant/error.h"
+#include "radiant/medium.h"
 
 namespace radiant {
 
@@ -13,6 +14,21 @@ Shape::Shape(const Properties &props) {
         if (m_emitter) throw props.error("", "a shape takes at most one <emitter>");
         m_emitter = std::static_pointer_cast<Emitter>(obj);
     }
+    for (auto &[name, obj] : props.take_named_objects(PluginKind::Medium)) {
+        if (name != "interior" && name != "exterior")
+            throw props.error(name,
+                              "a shape's <medium> must be named \"interior\" or \"exterior\"");
+        (name == "interior" ? m_interior : m_exterior) = std::static_pointer_cast<Medium>(obj);
+    }
+}
+
+bool SurfaceInteraction::is_medium_transition() const {
+    return shape && shape->interior_medium() != shape->exterior_medium();
+}
+
+const Medium *SurfaceInteraction::target_medium(Vector3f d) const {
+    if (!shape) return nullptr;
+    return dot(d, n) > 0 ? shape->exterior_medium() : shape->interior_medium();
 }
 
 DirectionSample Shape::sample_direction(const SurfaceInteraction &ref, Point2f u) const {

@@ -58,6 +58,10 @@ public:
     virtual Color eval(const BSDFContext &ctx, const SurfaceInteraction &si, Vector3f wo) const = 0;
     /// Solid-angle density of `sample` producing `wo`; zero for delta lobes.
     virtual float pdf(const BSDFContext &ctx, const SurfaceInteraction &si, Vector3f wo) const = 0;
+    /// The fraction of light that passes straight on (wo = -wi) through the null lobe, which
+    /// shadow rays of volumetric integrators cross (Mitsuba's eval_null_transmission); zero
+    /// for BSDFs without one.
+    virtual Color eval_null_transmission(const SurfaceInteraction &si) const { return {}; }
     /// Union of the lobes this BSDF has.
     uint32_t flags() const { return m_flags; }
 

@@ -9,6 +9,7 @@ namespace radiant {
 class Shape;
 class BSDF;
 class Emitter;
+class Medium;
 
 struct SurfaceInteraction {
     Point3f p;
@@ -33,6 +34,11 @@ struct SurfaceInteraction {
     Vector3f to_local(Vector3f v) const { return sh_frame.to_local(v); }
     const BSDF *bsdf() const;
     const Emitter *emitter() const;
+    /// Whether the shape separates two different media (Mitsuba's is_medium_transition).
+    bool is_medium_transition() const;
+    /// The medium a ray leaving in world direction `d` travels in: the shape's exterior
+    /// medium on the side its geometric normal faces, the interior one on the other.
+    const Medium *target_medium(Vector3f d) const;
 
     /// A ray leaving this point in direction `d`, offset so it does not hit this surface again.
     Ray spawn_ray(Vector3f d) const;

@@ -6,7 +6,19 @@
 
 namespace radiant {
 
-enum class PluginKind { Integrator, Sensor, Film, Filter, Sampler, Shape, BSDF, Emitter, Texture };
+enum class PluginKind {
+    Integrator,
+    Sensor,
+    Film,
+    Filter,
+    Sampler,
+    Shape,
+    BSDF,
+    Emitter,
+    Texture,
+    Medium,
+    PhaseFunction
+};
 
 /// The XML tag of a kind ("bsdf", "rfilter", ...).
 const char *kind_tag(PluginKind kind);

@@ -13,7 +13,7 @@
 namespace radiant {
 
 /// Bumped whenever an interface in core/include changes in a way that breaks plugins.
-constexpr int PluginAbiVersion = 1;
+constexpr int PluginAbiVersion = 2;
 
 using PluginFactory = ObjectPtr (*)(const Properties &);
 

@@ -68,6 +68,8 @@ public:
 
     /// Nested objects of one kind, in file order; marks them used.
     std::vector<ObjectPtr> take_objects(PluginKind kind) const;
+    /// Nested objects of one kind with the names they were given, in file order; marks them used.
+    std::vector<std::pair<std::string, ObjectPtr>> take_named_objects(PluginKind kind) const;
     /// The same, ordered by name as Mitsuba 3 lists them (unnamed ones are "_arg_0", "_arg_1",
     /// ... in file order), for plugins whose children have roles by position (blendbsdf).
     std::vector<ObjectPtr> take_objects_by_name(PluginKind kind) const;

@@ -13,12 +13,15 @@
 
 namespace radiant {
 
+class Medium;
+
 class Sensor : public Object {
 public:
     static constexpr PluginKind Kind = PluginKind::Sensor;
     PluginKind kind() const override { return Kind; }
 
-    /// Takes the nested film and sampler, or creates the defaults (hdrfilm, independent).
+    /// Takes the nested film, sampler and medium, or creates the defaults (hdrfilm,
+    /// independent, no medium).
     explicit Sensor(const Properties &props);
 
     /// A ray through `film_pos` in [0,1]^2 (x right, y down) with an aperture sample; returns
@@ -27,10 +30,13 @@ public:
 
     Film &film() const { return *m_film; }
     Sampler &sampler() const { return *m_sampler; }
+    /// The medium the sensor sits in (null: vacuum).
+    const Medium *medium() const { return m_medium.get(); }
 
 protected:
     std::shared_ptr<Film> m_film;
     std::shared_ptr<Sampler> m_sampler;
+    std::shared_ptr<Medium> m_medium;
 };
 
 } // namespace radiant

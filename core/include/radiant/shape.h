@@ -15,6 +15,7 @@ namespace radiant {
 
 class BSDF;
 class Mesh;
+class Medium;
 
 struct PositionSample {
     Point3f p;
@@ -47,7 +48,8 @@ public:
     static constexpr PluginKind Kind = PluginKind::Shape;
     PluginKind kind() const override { return Kind; }
 
-    /// Takes the nested bsdf and emitter; call from every shape constructor.
+    /// Takes the nested bsdf, emitter and media (named "interior" and "exterior", as in
+    /// Mitsuba 3); call from every shape constructor.
     explicit Shape(const Properties &props);
 
     /// This shape as a triangle mesh handled by Embree, or null for analytic shapes.
@@ -78,12 +80,16 @@ public:
     const BSDF *bsdf() const { return m_bsdf.get(); }
     const Emitter *emitter() const { return m_emitter.get(); }
     Emitter *emitter() { return m_emitter.get(); }
+    /// The media inside and outside the shape (null: none, vacuum).
+    const Medium *interior_medium() const { return m_interior.get(); }
+    const Medium *exterior_medium() const { return m_exterior.get(); }
     /// Gives the shape its default BSDF when the file named none.
     void set_bsdf(std::shared_ptr<BSDF> bsdf) { m_bsdf = std::move(bsdf); }
 
 private:
     std::shared_ptr<BSDF> m_bsdf;
     std::shared_ptr<Emitter> m_emitter;
+    std::shared_ptr<Medium> m_interior, m_exterior;
 };
 
 } // namespace radiant

@@ -1,0 +1,251 @@
+// Volumetric path tracer (Mitsuba 3 `volpath`): the path tracer extended to participating
+// media bounded by the shapes that carry them. Free-flight distances are drawn with the
+// majorant of one colour channel per path (chosen at random, as Mitsuba does) and weighted by
+// the spectral free-flight pdf; next-event estimation from surfaces and media crosses null
+// boundaries (index-matched shapes) and attenuates by the media it passes, and is combined
+// with BSDF and phase-function sampling by MIS (power heuristic). Emission reached by
+// specular chains (a dielectric boundary, which shadow rays cannot cross) counts in full.
+#include "radiant/bsdf.h"
+#include "radiant/integrator.h"
+#include "radiant/medium.h"
+#include "radiant/plugin.h"
+#include "radiant/sampler.h"
+#include "radiant/scene.h"
+
+#include <cmath>
+#include <limits>
+
+namespace radiant {
+
+#ifdef RADIANT_TEST_TRACKING
+// Built only as the test plugin `volpath_tracking`: homogeneous media are tracked as
+// heterogeneous ones would be (delta tracking along paths, ratio tracking on shadow rays), so
+// the tests can check those estimators against the analytic transmittance.
+constexpr bool ForceTracking = true;
+#else
+constexpr bool ForceTracking = false;
+#endif
+
+class VolPathIntegrator final : public SamplingIntegrator {
+public:
+    explicit VolPathIntegrator(const Properties &props) {
+        int64_t max_depth = props.get_int("max_depth", -1);
+        int64_t rr_depth = props.get_int("rr_depth", 5);
+        if (max_depth < -1) throw props.error("max_depth", "max_depth must be -1 or at least 0");
+        if (rr_depth <= 0) throw props.error("rr_depth", "rr_depth must be positive");
+        m_max_depth = max_depth < 0 ? std::numeric_limits<uint32_t>::max() : uint32_t(max_depth);
+        m_rr_depth = uint32_t(rr_depth);
+        m_hide_emitters = props.get_bool("hide_emitters", false);
+    }
+
+    Color Li(const Scene &scene, Sampler &sampler, const Ray &primary) const override {
+        Ray ray(primary.o, normalize(primary.d));
+        const Medium *medium = scene.sensor().medium();
+        Color throughput(1.f), result;
+        float eta = 1, last_pdf = 1;
+        // depth counts real scattering events; null boundaries and null collisions leave it.
+        uint32_t depth = 0;
+        // Emission found along a chain of delta lobes (or by the camera) counts in full: no
+        // shadow ray can have found it.
+        bool specular_chain = !m_hide_emitters, needs_intersection = true;
+        const int channel = std::min(int(sampler.next_1d() * 3), 2);
+        SurfaceInteraction si, last;
+        const BSDFContext ctx;
+        const PhaseFunctionContext pctx;
+        for (;;) {
+            // Russian roulette keeps path weights near one (eta^2: radiance compression).
+            if (throughput.is_black()) break;
+            float q = std::min(throughput.max_value() * eta * eta, 0.95f);
+            float u_rr = sampler.next_1d();
+            if (depth > m_rr_depth) {
+                if (u_rr >= q) break;
+                throughput = throughput / q;
+            }
+            if (depth >= m_max_depth) break;
+
+            if (medium) {
+                MediumInteraction mei = medium->sample_interaction(ray, sampler.next_1d(), channel);
+                if (homogeneous(*medium) && mei.is_valid()) ray.tmax = mei.t;
+                if (needs_intersection) si = scene.ray_intersect(ray);
+                needs_intersection = false;
+                if (si.t < mei.t) mei.t = Inf;
+                const bool spectral = medium->has_spectral_extinction();
+                if (spectral) {
+                    auto [tr, pdf] = medium->transmittance_eval_pdf(mei, si);
+                    throughput = pdf[channel] > 0 ? throughput * tr / pdf[channel] : Color();
+                }
+                if (mei.is_valid()) {
+                    float m = mei.combined_extinction[channel];
+                    if (sampler.next_1d() >= mei.sigma_t[channel] / m) {
+                        // A null collision: tracking goes on from it.
+                        if (spectral) throughput *= mei.sigma_n * (m / mei.sigma_n[channel]);
+                        ray.o = mei.p;
+                        si.t -= mei.t;
+                        continue;
+                    }
+                    if (++depth >= m_max_depth) break;
+                    throughput *= spectral ? mei.sigma_s * (m / mei.sigma_t[channel])
+                                           : safe_ratio(mei.sigma_s, mei.sigma_t);
+                    const PhaseFunction &phase = mei.medium->phase_function();
+                    SurfaceInteraction ref = mei.as_reference();
+                    specular_chain = !mei.medium->use_emitter_sampling();
+                    if (!specular_chain) {
+                        auto [ds, emitted] = sample_emitter(scene, sampler, ref, medium, channel);
+                        if (!emitted.is_black()) {
+                            auto [value, pdf] = phase.eval_pdf(pctx, mei, ds.d);
+                            result +=
+                                throughput * emitted * (value * mis(ds.pdf, ds.delta ? 0 : pdf));
+                        }
+                    }
+                    auto [wo, weight, pdf] =
+                        phase.sample(pctx, mei, sampler.next_1d(), sampler.next_2d());
+                    if (!(pdf > 0)) break;
+                    throughput *= weight;
+                    ray = mei.spawn_ray(wo);
+                    needs_intersection = true;
+                    last = ref, last_pdf = pdf;
+                    continue;
+                }
+                // No collision before the surface (or the medium's end): on to the surface.
+            }
+
+            if (needs_intersection) si = scene.ray_intersect(ray);
+            // Emission seen along the path; Mitsuba's hide_emitters hides every emitter that
+            // the camera sees through null boundaries only.
+            const bool visible = !(depth == 0 && m_hide_emitters);
+            const bool count_direct = depth == 0 || specular_chain;
+            if (!si.is_valid()) {
+                Color Le = visible ? scene.eval_environment(ray) : Color();
+                if (!Le.is_black())
+                    result += throughput * Le *
+                              (count_direct ? 1.f : mis(last_pdf, scene.pdf_environment(ray.d)));
+                break;
+            }
+            if (const Emitter *em = si.emitter(); em && visible) {
+                Color Le = em->eval(si);
+                if (!Le.is_black()) {
+                    float w = 1;
+                    if (!count_direct) {
+                        DirectionSample ds;
+                        Vector3f d = si.p - last.p;
+                        ds.p = si.p, ds.n = si.n, ds.dist = norm(d), ds.d = d / ds.dist;
+                        w = mis(last_pdf, scene.pdf_emitter_direction(last, ds, em));
+                    }
+                    result += throughput * Le * w;
+                }
+            }
+
+            const BSDF *bsdf = si.bsdf();
+            if ((bsdf->flags() & Smooth) && depth + 1 < m_max_depth) {
+                auto [ds, emitted] = sample_emitter(scene, sampler, si, medium, channel);
+                if (!emitted.is_black()) {
+                    Vector3f wo = si.to_local(ds.d);
+                    Color f = bsdf->eval(ctx, si, wo);
+                    float w = mis(ds.pdf, ds.delta ? 0 : bsdf->pdf(ctx, si, wo));
+                    result += throughput * f * emitted * w;
+                }
+            }
+            float u1 = sampler.next_1d();
+            auto [bs, weight] = bsdf->sample(ctx, si, u1, sampler.next_2d());
+            if (weight.is_black() || !(bs.pdf > 0)) break;
+            throughput *= weight;
+            eta *= bs.eta;
+            ray = si.spawn_ray(si.to_world(bs.wo));
+            needs_intersection = true;
+            if (!(bs.sampled_flags & Null)) {
+                ++depth;
+                last = si, last_pdf = bs.pdf;
+                if (bs.sampled_flags & Delta) specular_chain = true;
+            }
+            if (bs.sampled_flags & Smooth) specular_chain = false;
+            if (si.is_medium_transition()) medium = si.target_medium(ray.d);
+        }
+        return result;
+    }
+
+private:
+    static bool homogeneous(const Medium &m) { return m.is_homogeneous() && !ForceTracking; }
+
+    /// a / b per channel, 0 where b is 0 (a channel that neither scatters nor absorbs).
+    static Color safe_ratio(Color a, Color b) {
+        Color r;
+        for (int c = 0; c < 3; ++c) r[c] = b[c] > 0 ? a[c] / b[c] : 0.f;
+        return r;
+    }
+
+    /// Transmittance over `dist` along `ray` (unit direction) inside `medium`: analytic for a
+    /// homogeneous medium, otherwise Mitsuba's ratio tracking (each tentative collision
+    /// multiplies by sigma_n / majorant, per channel when the extinction is spectral).
+    static Color transmittance(const Medium &medium, Ray ray, float dist, Sampler &sampler,
+                               int channel) {
+        ray.tmax = dist;
+        if (homogeneous(medium)) {
+            auto [hit, aabb_min, aabb_max] = medium.intersect_aabb(ray);
+            float len = hit ? std::min(dist, aabb_max) - std::max(ray.tmin, aabb_min) : 0.f;
+            MediumInteraction mi;
+            mi.p = ray.o, mi.wi = -ray.d;
+            Color sigma = medium.get_majorant(mi), tr;
+            for (int c = 0; c < 3; ++c)
+                tr[c] = len > 0 && sigma[c] > 0 ? std::exp(-sigma[c] * len) : 1.f;
+            return tr;
+        }
+        Color tr(1.f);
+        SurfaceInteraction end;
+        for (;;) {
+            MediumInteraction mei = medium.sample_interaction(ray, sampler.next_1d(), channel);
+            if (medium.has_spectral_extinction()) {
+                end.t = ray.tmax;
+                auto [t, pdf] = medium.transmittance_eval_pdf(mei, end);
+                tr = pdf[channel] > 0 ? tr * t / pdf[channel] : Color();
+            }
+            if (!mei.is_valid()) return tr;
+            tr *= medium.has_spectral_extinction()
+                      ? mei.sigma_n
+                      : safe_ratio(mei.sigma_n, mei.combined_extinction);
+            if (tr.is_black()) return tr;
+            ray.o = mei.p;
+            ray.tmax -= mei.t;
+        }
+    }
+
+    /// Samples an emitter from `ref` and returns the sample with radiance/pdf attenuated by
+    /// the media and null boundaries on the way (zero when anything else blocks it).
+    std::pair<DirectionSample, Color> sample_emitter(const Scene &scene, Sampler &sampler,
+                                                     const SurfaceInteraction &ref,
+                                                     const Medium *medium, int channel) const {
+        auto [ds, value] = scene.sample_emitter_direction(ref, sampler.next_2d(), false);
+        if (!(ds.pdf > 0) || value.is_black()) return {ds, Color()};
+        if (ref.is_medium_transition()) medium = ref.target_medium(ds.d);
+        Ray ray = ref.spawn_ray(ds.d);
+        // Stop just short of the emitter, as the path tracer's shadow rays do.
+        const float max_dist = ds.dist < Inf ? norm(ds.p - ray.o) * (1 - 1e-4f) : Inf;
+        float travelled = 0;
+        while (travelled < max_dist && !value.is_black()) {
+            ray.tmax = max_dist - travelled;
+            SurfaceInteraction si = scene.ray_intersect(ray);
+            if (medium)
+                value *= transmittance(*medium, ray, std::min(si.t, ray.tmax), sampler, channel);
+            if (!si.is_valid()) break;
+            value *= si.bsdf()->eval_null_transmission(si);
+            if (si.is_medium_transition()) medium = si.target_medium(ray.d);
+            travelled += si.t;
+            ray = si.spawn_ray(ray.d);
+        }
+        return {ds, value};
+    }
+
+    /// Power heuristic a^2 / (a^2 + b^2), from the ratio so that huge pdfs cannot overflow.
+    static float mis(float a, float b) {
+        if (!(a > 0)) return 0;
+        if (!std::isfinite(a)) return std::isfinite(b) ? 1.f : 0.5f;
+        float r = b / a;
+        return 1 / (1 + r * r);
+    }
+
+    uint32_t m_max_depth, m_rr_depth;
+    bool m_hide_emitters;
+};
+
+} // namespace radiant
+
+RADIANT_EXPORT_PLUGIN(radiant::VolPathIntegrator, "Volumetric path tracer (media, null boundaries)")
