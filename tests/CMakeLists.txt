@@ -25,20 +25,20 @@ set_target_properties(test_throwing PROPERTIES OUTPUT_NAME throwing)
 set_target_properties(test_not_a_plugin test_throwing PROPERTIES PREFIX "" SUFFIX ".so"
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests/plugins/bad)
 
-# Variants of the path tracer, compiled from its source with one definition into
-# tests/plugins/FOLDER/NAME.so.
-function(radiant_path_variant name define folder)
-  add_library(test_${name} MODULE ${PROJECT_SOURCE_DIR}/integrators/path/path.cpp)
+# Variants of an integrator, compiled from integrators/INTEGRATOR/INTEGRATOR.cpp with one
+# definition into tests/plugins/FOLDER/NAME.so.
+function(radiant_integrator_variant integrator name define folder)
+  add_library(test_${name} MODULE ${PROJECT_SOURCE_DIR}/integrators/${integrator}/${integrator}.cpp)
   target_link_libraries(test_${name} PRIVATE radiant::core)
   target_compile_definitions(test_${name} PRIVATE RADIANT_PLUGIN_NAME="${name}" ${define})
   set_target_properties(test_${name} PROPERTIES OUTPUT_NAME ${name} PREFIX "" SUFFIX ".so"
     CXX_VISIBILITY_PRESET hidden LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests/plugins/${folder})
 endfunction()
 # A deliberate error, for the reference tests' power checks.
-radiant_path_variant(path_nomis RADIANT_TEST_DROP_NEE_MIS broken)
+radiant_integrator_variant(path path_nomis RADIANT_TEST_DROP_NEE_MIS broken)
 # Cosine-weighted directions instead of the BSDF's samples: the second estimator that makes
 # the references of scenes Mitsuba cannot render (tools/make_radiant_refs.sh).
-radiant_path_variant(path_cosine RADIANT_TEST_COSINE_SAMPLING reference)
+radiant_integrator_variant(path path_cosine RADIANT_TEST_COSINE_SAMPLING reference)
 
 # Whitted with the Fresnel weighting of its reflection/refraction split dropped.
 add_library(test_whitted_nofresnel MODULE ${PROJECT_SOURCE_DIR}/integrators/whitted/whitted.cpp)
@@ -49,15 +49,11 @@ set_target_properties(test_whitted_nofresnel PROPERTIES OUTPUT_NAME whitted_nofr
   SUFFIX ".so" CXX_VISIBILITY_PRESET hidden
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests/plugins/broken)
 
-# volpath tracking homogeneous media as heterogeneous ones (delta and ratio tracking), to check
-# those estimators against the analytic transmittance.
-add_library(test_volpath_tracking MODULE ${PROJECT_SOURCE_DIR}/integrators/volpath/volpath.cpp)
-target_link_libraries(test_volpath_tracking PRIVATE radiant::core)
-target_compile_definitions(test_volpath_tracking PRIVATE RADIANT_PLUGIN_NAME="volpath_tracking"
-  RADIANT_TEST_TRACKING)
-set_target_properties(test_volpath_tracking PROPERTIES OUTPUT_NAME volpath_tracking PREFIX ""
-  SUFFIX ".so" CXX_VISIBILITY_PRESET hidden
-  LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests/plugins/reference)
+# Variants of the volumetric path tracer: with next-event estimation's MIS weight dropped (a
+# deliberate error for the reference tests), and tracking homogeneous media as heterogeneous
+# ones (delta and ratio tracking), to check those estimators against the analytic transmittance.
+radiant_integrator_variant(volpath volpath_nomis RADIANT_TEST_DROP_NEE_MIS broken)
+radiant_integrator_variant(volpath volpath_tracking RADIANT_TEST_TRACKING reference)
 
 add_library(radiant-testlib STATIC common.cpp)
 target_link_libraries(radiant-testlib PUBLIC radiant::core radiant-check GTest::gtest Boost::headers)
@@ -75,7 +71,7 @@ function(radiant_test name)
   get_property(plugins GLOBAL PROPERTY RADIANT_PLUGINS)
   add_dependencies(${name} radiant test_bad_abi test_probe_first test_probe_second test_path_nomis
     test_whitted_nofresnel
-    test_path_cosine test_not_a_plugin test_throwing test_volpath_tracking
+    test_path_cosine test_not_a_plugin test_throwing test_volpath_tracking test_volpath_nomis
     ${plugins})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()

@@ -1,5 +1,6 @@
-// Reference tests: every scene of scenes/validation/list.txt rendered by the path tracer
-// passes `compare` against its Mitsuba 3 reference, and the same comparison rejects three
+// Reference tests: every scene of scenes/validation/list.txt rendered by the path tracer (by
+// volpath for the !volpath scenes, which hold participating media) passes `compare` against
+// its Mitsuba 3 reference, and the same comparison rejects three
 // small, deliberate errors (asserted here, not through WILL_FAIL). Scenes flagged !whitted,
 // where Whitted's light transport equals the full one, are also rendered by `whitted`.
 // Scenes marked !radiant-ref use models Mitsuba 3 lacks; their reference is radiant's own
@@ -12,6 +13,7 @@
 #include "radiant/scene.h"
 #include "stat/reference_scenes.h"
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -120,8 +122,9 @@ TEST_P(Reference, RejectsNextEventEstimationWithoutMis) {
     const RefScene &s = GetParam();
     if (s.flags.count("mis-blind")) GTEST_SKIP() << "marked !mis-blind in list.txt";
     PluginRegistry::instance().set_search_path({RADIANT_TEST_PLUGINS "/broken"});
-    CompareResult r = compare(render(s, {}, PathTag, "<integrator type=\"path_nomis\">"),
-                              reference(s), suite_options());
+    std::string broken = fmt::format("<integrator type=\"{}_nomis\">", test::scene_integrator(s));
+    CompareResult r =
+        compare(render(s, {}, test::integrator_tag(s), broken), reference(s), suite_options());
     EXPECT_FALSE(r.passed()) << s.name << ": " << r.summary();
 }
 

@@ -146,8 +146,14 @@ std::vector<CheckResult> check_integrator(const std::string &name, const PluginC
         // !radiant-ref scenes use models Mitsuba 3 lacks; radiant made their references.
         std::string label = "reference scene " + s.name +
                             (s.flags.count("radiant-ref") ? " (radiant's own)" : " (Mitsuba 3)");
+        // Participating media need an integrator that traces them; path would ignore them.
+        if (s.flags.count("volpath") && name != scene_integrator(s)) {
+            out.push_back(
+                {label, "skip", "participating media: rendered by " + scene_integrator(s)});
+            continue;
+        }
         try {
-            Estimate e = render_reference_scene(root, s, {}, PathIntegratorTag,
+            Estimate e = render_reference_scene(root, s, {}, integrator_tag(s),
                                                 fmt::format("<integrator type=\"{}\">", name),
                                                 o.reference_spp, 1);
             CompareResult r = compare(e, read_reference(root, s), copts);

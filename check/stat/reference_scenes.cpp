@@ -78,6 +78,14 @@ Estimate render_reference_scene(const fs::path &root, const RefScene &s,
     return make_estimate(scene.sensor().film().develop(), nullptr, spp);
 }
 
+std::string scene_integrator(const RefScene &s) {
+    return s.flags.count("volpath") ? "volpath" : "path";
+}
+
+std::string integrator_tag(const RefScene &s) {
+    return fmt::format("<integrator type=\"{}\">", scene_integrator(s));
+}
+
 Estimate read_reference(const fs::path &root, const RefScene &s) {
     const std::string &name = s.reference.empty() ? s.name : s.reference;
     return read_estimate((root / "scenes/refs" / (name + ".exr")).string(),

@@ -47,4 +47,10 @@ Estimate read_reference(const std::filesystem::path &root, const RefScene &s);
 /// The text of the integrator element the list's scenes use.
 inline const std::string PathIntegratorTag = "<integrator type=\"path\">";
 
+/// The integrator a scene names: `volpath` for the !volpath scenes (participating media,
+/// which `path` ignores), `path` for the others.
+std::string scene_integrator(const RefScene &s);
+/// Its integrator element, the text a test replaces to render the scene with another one.
+std::string integrator_tag(const RefScene &s);
+
 } // namespace radiant::test

@@ -26,6 +26,14 @@ constexpr bool ForceTracking = true;
 constexpr bool ForceTracking = false;
 #endif
 
+#ifdef RADIANT_TEST_DROP_NEE_MIS
+// Built only as the test plugin `volpath_nomis`: next-event estimation without its MIS weight,
+// a small error that the reference tests must catch.
+constexpr bool NeeMis = false;
+#else
+constexpr bool NeeMis = true;
+#endif
+
 class VolPathIntegrator final : public SamplingIntegrator {
 public:
     explicit VolPathIntegrator(const Properties &props) {
@@ -93,8 +101,8 @@ public:
                         auto [ds, emitted] = sample_emitter(scene, sampler, ref, medium, channel);
                         if (!emitted.is_black()) {
                             auto [value, pdf] = phase.eval_pdf(pctx, mei, ds.d);
-                            result +=
-                                throughput * emitted * (value * mis(ds.pdf, ds.delta ? 0 : pdf));
+                            result += throughput * emitted *
+                                      (value * nee_mis(ds.pdf, ds.delta ? 0 : pdf));
                         }
                     }
                     auto [wo, weight, pdf] =
@@ -141,7 +149,7 @@ public:
                 if (!emitted.is_black()) {
                     Vector3f wo = si.to_local(ds.d);
                     Color f = bsdf->eval(ctx, si, wo);
-                    float w = mis(ds.pdf, ds.delta ? 0 : bsdf->pdf(ctx, si, wo));
+                    float w = nee_mis(ds.pdf, ds.delta ? 0 : bsdf->pdf(ctx, si, wo));
                     result += throughput * f * emitted * w;
                 }
             }
@@ -241,6 +249,8 @@ private:
         float r = b / a;
         return 1 / (1 + r * r);
     }
+
+    static float nee_mis(float a, float b) { return NeeMis ? mis(a, b) : 1.f; }
 
     uint32_t m_max_depth, m_rr_depth;
     bool m_hide_emitters;
