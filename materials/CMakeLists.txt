@@ -24,3 +24,4 @@ radiant_add_plugin(roughplastic SOURCES roughplastic.cpp LIBS radiant-materials 
 radiant_add_plugin(phong SOURCES phong.cpp LIBS radiant-materials)
 radiant_add_plugin(blinnphong SOURCES blinnphong.cpp LIBS radiant-materials)
 radiant_add_plugin(roughdiffuse SOURCES roughdiffuse.cpp LIBS radiant-materials)
+radiant_add_plugin(subsurface SOURCES subsurface.cpp subsurface_dipole.cpp LIBS radiant-materials)

@@ -1,6 +1,9 @@
 // Unidirectional path tracer (Mitsuba 3 `path`): next-event estimation and BSDF sampling
-// combined by multiple importance sampling (power heuristic), with Russian roulette.
+// combined by multiple importance sampling (power heuristic), with Russian roulette. Materials
+// with a BSSRDF (radiant/bssrdf.h) are entered where their boundary transmits and left at an
+// exit point that the BSSRDF samples.
 #include "radiant/bsdf.h"
+#include "radiant/bssrdf.h"
 #include "radiant/integrator.h"
 #include "radiant/plugin.h"
 #include "radiant/sampler.h"
@@ -44,7 +47,6 @@ public:
 
     Color Li(const Scene &scene, Sampler &sampler, const Ray &primary) const override {
         if (m_max_depth == 0) return {};
-        const BSDFContext ctx;
         Ray ray = primary;
         Color L, beta(1.f);
         float eta = 1, prev_pdf = 1;
@@ -78,23 +80,30 @@ public:
             }
             if (!si.is_valid() || depth + 1 >= m_max_depth) break;
             const BSDF *bsdf = si.bsdf();
-
-            // Next-event estimation.
-            if (bsdf->flags() & Smooth) {
-                auto [ds, em_weight] = scene.sample_emitter_direction(si, sampler.next_2d(), true);
-                if (!em_weight.is_black()) {
-                    Vector3f wo = si.to_local(ds.d);
-                    Color f = bsdf->eval(ctx, si, wo);
-                    float w = ds.delta || !NeeMis ? 1 : mis(ds.pdf, bsdf_pdf(*bsdf, si, wo));
-                    L += beta * f * em_weight * w;
-                }
-            }
+            next_event(scene, sampler, si, *bsdf, beta, L);
 
             // Continue the path by sampling the BSDF.
             float u1 = sampler.next_1d();
-            auto [bs, weight] = sample_bsdf(*bsdf, si, u1, sampler.next_2d());
-            if (weight.is_black() || bs.pdf <= 0) break;
-            beta *= weight;
+            auto bsw = sample_bsdf(*bsdf, si, u1, sampler.next_2d());
+            if (bsw.second.is_black() || bsw.first.pdf <= 0) break;
+            beta *= bsw.second;
+            const BSSRDF *sss = bsdf->bssrdf();
+            if (sss && (bsw.first.sampled_flags & Transmission)) {
+                // Subsurface scattering: the light leaves again at a sampled exit point, with
+                // the BSSRDF's directional term as the BSDF there.
+                BSSRDFSample exit = sss->sample(scene, si, sampler.next_1d(), sampler.next_2d());
+                if (exit.weight.is_black()) break;
+                beta *= exit.weight;
+                si = exit.si;
+                si.wi = Vector3f(0, 0, 1);
+                bsdf = &sss->exit_bsdf();
+                next_event(scene, sampler, si, *bsdf, beta, L);
+                u1 = sampler.next_1d();
+                bsw = sample_bsdf(*bsdf, si, u1, sampler.next_2d());
+                if (bsw.second.is_black() || bsw.first.pdf <= 0) break;
+                beta *= bsw.second;
+            }
+            const BSDFSample &bs = bsw.first;
             eta *= bs.eta;
             prev = si;
             prev_pdf = bs.pdf;
@@ -112,6 +121,21 @@ public:
     }
 
 private:
+    static constexpr uint32_t Transmission =
+        DiffuseTransmission | GlossyTransmission | DeltaTransmission;
+
+    /// Next-event estimation at `si` with `bsdf`, MIS-weighted against BSDF sampling.
+    void next_event(const Scene &scene, Sampler &sampler, const SurfaceInteraction &si,
+                    const BSDF &bsdf, Color beta, Color &L) const {
+        if (!(bsdf.flags() & Smooth)) return;
+        auto [ds, em_weight] = scene.sample_emitter_direction(si, sampler.next_2d(), true);
+        if (em_weight.is_black()) return;
+        Vector3f wo = si.to_local(ds.d);
+        Color f = bsdf.eval({}, si, wo);
+        float w = ds.delta || !NeeMis ? 1 : mis(ds.pdf, bsdf_pdf(bsdf, si, wo));
+        L += beta * f * em_weight * w;
+    }
+
     static std::pair<BSDFSample, Color> sample_bsdf(const BSDF &bsdf, const SurfaceInteraction &si,
                                                     float u1, Point2f u2) {
         if (!CosineSampling) return bsdf.sample({}, si, u1, u2);

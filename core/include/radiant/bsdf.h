@@ -13,6 +13,8 @@
 
 namespace radiant {
 
+class BSSRDF;
+
 enum BSDFFlags : uint32_t {
     BSDFNone = 0,
     DiffuseReflection = 1u << 0,
@@ -62,6 +64,10 @@ public:
     /// shadow rays of volumetric integrators cross (Mitsuba's eval_null_transmission); zero
     /// for BSDFs without one.
     virtual Color eval_null_transmission(const SurfaceInteraction &si) const { return {}; }
+    /// The subsurface scattering behind this boundary, or null. When a path samples this BSDF's
+    /// transmission, integrators that support it move to an exit point that the BSSRDF samples
+    /// instead of following the refracted ray.
+    virtual const BSSRDF *bssrdf() const { return nullptr; }
     /// Union of the lobes this BSDF has.
     uint32_t flags() const { return m_flags; }
 

@@ -1,0 +1,38 @@
+// The better dipole of d'Eon (2011): the radial reflectance profile of a semi-infinite,
+// homogeneous, multiply scattering slab under a dielectric boundary, with Grosjean's diffusion
+// coefficient D = (2 sigma_a + sigma_s') / (3 sigma_t'^2) and the exitance taken from fluence
+// and flux together, R(r) = C_phi phi(r) + C_E E(r) (Jensen et al. 2001 use E alone with
+// D = 1 / (3 sigma_t')). The boundary moments C1, C2 are integrated from the Fresnel equations.
+#pragma once
+
+#include "radiant/color.h"
+
+namespace radiant {
+
+class BetterDipole {
+public:
+    BetterDipole() = default;
+    /// Reduced coefficients sigma_a and sigma_s' = sigma_s (1 - g) per channel, in scene units,
+    /// and the relative IOR eta = n_inside / n_outside.
+    BetterDipole(Color sigma_a, Color sigma_s_reduced, float eta);
+
+    /// R(r) per unit area.
+    Color profile(float r) const;
+    /// Its integral over the plane, in closed form.
+    Color total_reflectance() const;
+
+    /// Samples a radius for `channel` from a mixture of two areal exponentials, sigma^2
+    /// exp(-sigma r) / (2 pi), at the transport and reduced extinction scales; `u` is
+    /// uniform and reused (pbrt's remapping). Returns a negative radius beyond `max_radius`.
+    float sample_radius(int channel, float u1, float u2) const;
+    /// Areal density of `sample_radius` at radius r (zero beyond max_radius).
+    float pdf_radius(int channel, float r) const;
+    /// Where sampling stops: the 99.9% radius of the wider exponential.
+    float max_radius(int channel) const { return m_rmax[channel]; }
+
+private:
+    Color m_alpha, m_d, m_sigma_tr, m_zr, m_zv, m_near, m_far, m_rmax;
+    float m_cphi = 0, m_ce = 0;
+};
+
+} // namespace radiant
