@@ -113,6 +113,39 @@ TEST(Subsurface, ExitSamplingEstimatesTheProfileIntegral) {
     }
 }
 
+// On a sphere about as large as the diffusion length, probe rays along all three axes find
+// exits all around it: their estimate of the integral of Sp over the sphere matches uniform
+// area sampling of the same integral (4 pi r^2 times the mean of Sp).
+TEST(Subsurface, ExitSamplingOnACurvedSurfaceMatchesAreaSampling) {
+    auto bsdf = test::make_bsdf("subsurface", R"(<string name="material" value="skin1"/>)");
+    const BSSRDF &s = bssrdf_of(bsdf);
+    Scene scene(load_scene_string(R"(<scene version="3.0.0"><shape type="sphere">
+        <float name="radius" value="4"/></shape></scene>)"));
+    SurfaceInteraction po = scene.ray_intersect(Ray(Point3f(0.5f, 1, 10), Vector3f(0, 0, -1)));
+    ASSERT_TRUE(po.is_valid());
+    uint64_t state = 11;
+    auto rnd = [&] {
+        state = state * 6364136223846793005ull + 1442695040888963407ull;
+        return float(state >> 40) / float(1 << 24);
+    };
+    const int n = 400000;
+    Color probe, probe2, area, area2;
+    for (int i = 0; i < n; ++i) {
+        Color w = s.sample(scene, po, rnd(), Point2f(rnd(), rnd())).weight;
+        probe += w, probe2 += w * w;
+        PositionSample ps = scene.shapes()[0]->sample_position(Point2f(rnd(), rnd()));
+        SurfaceInteraction pi;
+        pi.p = ps.p;
+        Color a = s.eval(po, pi) / ps.pdf;
+        area += a, area2 += a * a;
+    }
+    for (int c = 0; c < 3; ++c) {
+        double m1 = probe[c] / n, m2 = area[c] / n;
+        double se = std::sqrt((probe2[c] / n - m1 * m1 + area2[c] / n - m2 * m2) / n);
+        EXPECT_NEAR(m1, m2, 4 * se + 0.005 * m2) << "channel " << c;
+    }
+}
+
 TEST(Subsurface, PresetsParametersAndTheExitTerm) {
     for (const char *m : {"apple", "chicken1", "chicken2", "cream", "ketchup", "marble", "potato",
                           "skimmilk", "skin1", "skin2", "spectralon", "wholemilk"}) {
