@@ -6,6 +6,8 @@
 #include <tbb/task_arena.h>
 
 #include <chrono>
+#include <cmath>
+#include <limits>
 #include <mutex>
 
 namespace radiant {
@@ -88,6 +90,23 @@ RenderStats SamplingIntegrator::render(const Scene &scene, const RenderOptions &
     stats.cancelled = cancelled;
     stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return stats;
+}
+
+MonteCarloIntegrator::MonteCarloIntegrator(const Properties &props) {
+    int64_t max_depth = props.get_int("max_depth", -1);
+    int64_t rr_depth = props.get_int("rr_depth", 5);
+    if (max_depth < -1) throw props.error("max_depth", "max_depth must be -1 or at least 0");
+    if (rr_depth <= 0) throw props.error("rr_depth", "rr_depth must be positive");
+    m_max_depth = max_depth < 0 ? std::numeric_limits<uint32_t>::max() : uint32_t(max_depth);
+    m_rr_depth = uint32_t(rr_depth);
+    m_hide_emitters = props.get_bool("hide_emitters", false);
+}
+
+float mis_power_heuristic(float a, float b) {
+    if (!(a > 0)) return 0;
+    if (!std::isfinite(a)) return std::isfinite(b) ? 1.f : 0.5f;
+    float r = b / a;
+    return 1 / (1 + r * r);
 }
 
 } // namespace radiant

@@ -11,7 +11,6 @@
 #include "radiant/warp.h"
 
 #include <cmath>
-#include <limits>
 
 namespace radiant {
 
@@ -32,18 +31,9 @@ constexpr bool CosineSampling = true;
 constexpr bool CosineSampling = false;
 #endif
 
-class PathIntegrator final : public SamplingIntegrator {
+class PathIntegrator final : public MonteCarloIntegrator {
 public:
-    explicit PathIntegrator(const Properties &props) {
-        int64_t max_depth = props.get_int("max_depth", -1);
-        int64_t rr_depth = props.get_int("rr_depth", 5);
-        if (max_depth < -1) throw props.error("max_depth", "max_depth must be -1 or at least 0");
-        if (rr_depth <= 0) throw props.error("rr_depth", "rr_depth must be positive");
-        // -1 means unbounded; 1 shows only emitters seen directly, 2 adds direct light.
-        m_max_depth = max_depth < 0 ? std::numeric_limits<uint32_t>::max() : uint32_t(max_depth);
-        m_rr_depth = uint32_t(rr_depth);
-        m_hide_emitters = props.get_bool("hide_emitters", false);
-    }
+    explicit PathIntegrator(const Properties &props) : MonteCarloIntegrator(props) {}
 
     Color Li(const Scene &scene, Sampler &sampler, const Ray &primary) const override {
         if (m_max_depth == 0) return {};
@@ -151,17 +141,7 @@ private:
         return CosineSampling ? warp::square_to_cosine_hemisphere_pdf(wo) : bsdf.pdf({}, si, wo);
     }
 
-    /// Power heuristic a^2 / (a^2 + b^2), from the ratio so that huge pdfs (a sample towards
-    /// the emitter's own plane) cannot overflow into inf / inf.
-    static float mis(float a, float b) {
-        if (!(a > 0)) return 0;
-        if (!std::isfinite(a)) return std::isfinite(b) ? 1.f : 0.5f;
-        float r = b / a;
-        return 1 / (1 + r * r);
-    }
-
-    uint32_t m_max_depth, m_rr_depth;
-    bool m_hide_emitters;
+    static float mis(float a, float b) { return mis_power_heuristic(a, b); }
 };
 
 } // namespace radiant

@@ -13,7 +13,6 @@
 #include "radiant/scene.h"
 
 #include <cmath>
-#include <limits>
 
 namespace radiant {
 
@@ -34,17 +33,9 @@ constexpr bool NeeMis = false;
 constexpr bool NeeMis = true;
 #endif
 
-class VolPathIntegrator final : public SamplingIntegrator {
+class VolPathIntegrator final : public MonteCarloIntegrator {
 public:
-    explicit VolPathIntegrator(const Properties &props) {
-        int64_t max_depth = props.get_int("max_depth", -1);
-        int64_t rr_depth = props.get_int("rr_depth", 5);
-        if (max_depth < -1) throw props.error("max_depth", "max_depth must be -1 or at least 0");
-        if (rr_depth <= 0) throw props.error("rr_depth", "rr_depth must be positive");
-        m_max_depth = max_depth < 0 ? std::numeric_limits<uint32_t>::max() : uint32_t(max_depth);
-        m_rr_depth = uint32_t(rr_depth);
-        m_hide_emitters = props.get_bool("hide_emitters", false);
-    }
+    explicit VolPathIntegrator(const Properties &props) : MonteCarloIntegrator(props) {}
 
     Color Li(const Scene &scene, Sampler &sampler, const Ray &primary) const override {
         Ray ray(primary.o, normalize(primary.d));
@@ -242,18 +233,9 @@ private:
         return {ds, value};
     }
 
-    /// Power heuristic a^2 / (a^2 + b^2), from the ratio so that huge pdfs cannot overflow.
-    static float mis(float a, float b) {
-        if (!(a > 0)) return 0;
-        if (!std::isfinite(a)) return std::isfinite(b) ? 1.f : 0.5f;
-        float r = b / a;
-        return 1 / (1 + r * r);
-    }
+    static float mis(float a, float b) { return mis_power_heuristic(a, b); }
 
     static float nee_mis(float a, float b) { return NeeMis ? mis(a, b) : 1.f; }
-
-    uint32_t m_max_depth, m_rr_depth;
-    bool m_hide_emitters;
 };
 
 } // namespace radiant

@@ -4,6 +4,7 @@
 
 #include "radiant/color.h"
 #include "radiant/object.h"
+#include "radiant/properties.h"
 #include "radiant/ray.h"
 
 #include <atomic>
@@ -58,5 +59,19 @@ public:
     /// Whether the film keeps second moments of the samples (the `moment` integrator).
     virtual bool wants_moments() const { return false; }
 };
+
+/// Mitsuba 3's MonteCarloIntegrator: the parameters every path tracer reads, max_depth (-1:
+/// unbounded; 1 shows only emitters seen directly, 2 adds direct light), rr_depth (5) and
+/// hide_emitters (false).
+class MonteCarloIntegrator : public SamplingIntegrator {
+protected:
+    explicit MonteCarloIntegrator(const Properties &props);
+    uint32_t m_max_depth, m_rr_depth;
+    bool m_hide_emitters;
+};
+
+/// Power heuristic a^2 / (a^2 + b^2), from the ratio so that huge pdfs (a sample towards an
+/// emitter's own plane) cannot overflow into inf / inf.
+float mis_power_heuristic(float a, float b);
 
 } // namespace radiant
