@@ -13,6 +13,8 @@
 
 namespace radiant {
 
+class BSSRDF;
+
 enum BSDFFlags : uint32_t {
     BSDFNone = 0,
     DiffuseReflection = 1u << 0,
@@ -58,6 +60,14 @@ public:
     virtual Color eval(const BSDFContext &ctx, const SurfaceInteraction &si, Vector3f wo) const = 0;
     /// Solid-angle density of `sample` producing `wo`; zero for delta lobes.
     virtual float pdf(const BSDFContext &ctx, const SurfaceInteraction &si, Vector3f wo) const = 0;
+    /// The fraction of light that passes straight on (wo = -wi) through the null lobe, which
+    /// shadow rays of volumetric integrators cross (Mitsuba's eval_null_transmission); zero
+    /// for BSDFs without one.
+    virtual Color eval_null_transmission(const SurfaceInteraction &si) const { return {}; }
+    /// The subsurface scattering behind this boundary, or null. When a path samples this BSDF's
+    /// transmission, integrators that support it move to an exit point that the BSSRDF samples
+    /// instead of following the refracted ray.
+    virtual const BSSRDF *bssrdf() const { return nullptr; }
     /// Union of the lobes this BSDF has.
     uint32_t flags() const { return m_flags; }
 
