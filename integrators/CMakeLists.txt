@@ -1,3 +1,4 @@
 add_subdirectory(path)
 add_subdirectory(moment)
 add_subdirectory(whitted)
+add_subdirectory(radiosity)

@@ -100,3 +100,13 @@ radiant_test(test_bad_inputs)
 radiant_test(test_hard)
 radiant_test(test_textures)
 radiant_test(test_classic)
+radiant_test(test_radiosity)
+# The radiosity tests call the mesher, form factors and solvers directly.
+target_sources(test_radiosity PRIVATE
+  ${PROJECT_SOURCE_DIR}/integrators/radiosity/mesher.cpp
+  ${PROJECT_SOURCE_DIR}/integrators/radiosity/formfactor.cpp
+  ${PROJECT_SOURCE_DIR}/integrators/radiosity/progressive.cpp
+  ${PROJECT_SOURCE_DIR}/integrators/radiosity/hierarchical.cpp
+  ${PROJECT_SOURCE_DIR}/integrators/radiosity/solution_io.cpp)
+target_include_directories(test_radiosity PRIVATE ${PROJECT_SOURCE_DIR}/integrators/radiosity)
+target_link_libraries(test_radiosity PRIVATE TBB::tbb)

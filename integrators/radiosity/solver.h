@@ -1,0 +1,45 @@
+// The two radiosity solvers over a PatchMesh, and what they report.
+#pragma once
+
+#include "formfactor.h"
+#include "mesher.h"
+
+#include <cstddef>
+#include <limits>
+
+namespace radiant::radiosity {
+
+struct SolveOptions {
+    FormFactorOptions ff;
+    /// Light bounces the solution keeps (radiosity leaving a patch after at most this many
+    /// reflections); unlimited by default.
+    uint32_t bounces = std::numeric_limits<uint32_t>::max();
+    /// Stop when the unshot (progressive) or changing (hierarchical) power is below this
+    /// fraction of the emitted power.
+    double residual = 1e-3;
+    /// Hierarchical refinement thresholds: brightness-weighted (power a link carries, relative
+    /// to the emitted power) and form factor.
+    double epsilon_bf = 1e-4, epsilon_f = 0.5;
+    /// Progressive refinement's ambient term (Cohen et al. 1988) added to the final solution.
+    bool ambient = true;
+    uint64_t seed = 0;
+    bool limited() const { return bounces != std::numeric_limits<uint32_t>::max(); }
+};
+
+struct SolveStats {
+    size_t patches = 0, elements = 0, links = 0, form_factors = 0, bytes = 0;
+    uint32_t iterations = 0;
+    double residual = 0, seconds = 0;
+};
+
+/// Progressive refinement (Cohen et al. 1988) over the uniformly subdivided mesh.
+SolveStats solve_progressive(const Scene &scene, PatchMesh &mesh, const SolveOptions &o);
+/// Hierarchical radiosity (Hanrahan, Salzman and Aupperle 1991) with BF refinement.
+SolveStats solve_hierarchical(const Scene &scene, PatchMesh &mesh, const SolveOptions &o);
+
+/// Total emitted power (area times emitted radiosity, mean over channels) of the roots.
+double emitted_power(const PatchMesh &mesh);
+/// A per-pair seed, so that the estimates are independent of the evaluation order.
+uint64_t pair_seed(uint64_t a, uint64_t b, uint64_t c);
+
+} // namespace radiant::radiosity
