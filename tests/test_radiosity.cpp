@@ -202,6 +202,16 @@ std::string param(const char *type, const char *name, const std::string &value) 
     return fmt::format("<{} name=\"{}\" value=\"{}\"/>", type, name, value);
 }
 
+/// Patches of the uniform mesh at `max_edge` (the finest the hierarchical solver may use).
+size_t uniform_patches(const test::RefScene &s, float max_edge) {
+    ParserOptions opts;
+    opts.defines = s.defines;
+    Scene scene(load_scene_file(Root / s.file, opts));
+    PatchMesh mesh(scene, max_edge);
+    mesh.subdivide_uniformly();
+    return mesh.leaves().size();
+}
+
 /// Least-squares slope of log(y) against log(x).
 double loglog_slope(const std::vector<double> &x, const std::vector<double> &y) {
     double mx = 0, my = 0, sxx = 0, sxy = 0;
@@ -215,18 +225,206 @@ double loglog_slope(const std::vector<double> &x, const std::vector<double> &y) 
 
 } // namespace
 
-TEST(RadiosityReference, ExploreConvergence) {
-    for (const char *name : {"cornell-box", "indirect-room"}) {
-        test::RefScene s = ref_scene(name);
+// relMSE at 256 spp against the Mitsuba references (the list's overrides, max_depth=6 with
+// radiosity's bounce limit of the same meaning) for max_edge 0.4, 0.2, 0.1 (four halvings
+// of the patch area) and at the defaults (max_edge 0.05, epsilon_bf 1e-4). The bounds are 1.5x
+// the values measured when this test was written (docs/validation.md).
+TEST(RadiosityReference, RelMSEFallsWithRefinementAndStaysUnderTheBoundAtTheDefaults) {
+    struct Case {
+        const char *name;
+        double bound;
+    };
+    for (const Case &c : {Case{"cornell-box", 1.5 * 0.00228}, Case{"indirect-room", 1.5 * 0.179}}) {
+        test::RefScene s = ref_scene(c.name);
         Estimate ref = test::read_reference(Root, s);
-        for (const char *eps : {"1e-4", "1e-5"})
-            for (const char *edge : {"0.4", "0.2", "0.1", "0.05", "0.025"}) {
-                const char *solver = eps;
-                Estimate e = render_radiosity(
-                    s, param("float", "epsilon_bf", eps) + param("float", "max_edge", edge), 256);
-                CompareResult c = compare(e, ref);
-                std::printf("%s %s max_edge %s: relMSE %.5f excess %.6f bias %.3f%%\n", name,
-                            solver, edge, c.relmse, excess_relmse(e, ref), 100 * c.bias);
-            }
+        std::vector<double> patches, err;
+        for (const char *edge : {"0.4", "0.2", "0.1"}) {
+            Estimate e = render_radiosity(s, param("float", "max_edge", edge), 256);
+            patches.push_back(double(uniform_patches(s, std::stof(edge))));
+            err.push_back(compare(e, ref).relmse);
+            std::printf("%s max_edge %s: %.0f patches, relMSE %.5f (noise removed %.6f)\n", c.name,
+                        edge, patches.back(), err.back(), excess_relmse(e, ref));
+        }
+        double slope = loglog_slope(patches, err);
+        Estimate d = render_radiosity(s, "", 256);
+        double at_defaults = compare(d, ref).relmse;
+        std::printf("%s: log-log slope of relMSE against patches %.3f; at the defaults relMSE "
+                    "%.5f (bound %.5f)\n",
+                    c.name, slope, at_defaults, c.bound);
+        EXPECT_LE(slope, -0.3) << c.name;
+        EXPECT_LT(at_defaults, c.bound) << c.name;
     }
+}
+
+// Progressive refinement on the coarsest mesh agrees with the hierarchical solver there.
+TEST(RadiosityReference, ProgressiveRefinementOnACoarseMesh) {
+    test::RefScene s = ref_scene("cornell-box");
+    Estimate ref = test::read_reference(Root, s);
+    Estimate e = render_radiosity(
+        s, param("string", "solver", "progressive") + param("float", "max_edge", "0.4"), 256);
+    double err = compare(e, ref).relmse;
+    std::printf("cornell-box, progressive, max_edge 0.4: relMSE %.5f\n", err);
+    EXPECT_LT(err, 1.5 * 0.0111);
+}
+
+// Radiosity's max_depth keeps the path tracer's meaning; solving all bounces against the
+// depth-6 reference leaves a measurable excess that a bounce limit removes.
+TEST(RadiosityReference, BounceLimitMatchesThePathTracersMaxDepth) {
+    test::RefScene s = ref_scene("cornell-box");
+    Estimate ref = test::read_reference(Root, s);
+    Estimate limited = render_radiosity(s, "", 256);
+    Estimate all = test::render_reference_scene(Root, s, {{"max_depth", "-1"}},
+                                                test::PathIntegratorTag,
+                                                "<integrator type=\"radiosity\">", 256, 1);
+    CompareResult a = compare(limited, ref), b = compare(all, ref);
+    std::printf("cornell-box: max_depth 6 bias %.3f%% +- %.3f%%, all bounces bias %.3f%% +- "
+                "%.3f%%\n",
+                100 * a.bias, 100 * a.bias_stderr, 100 * b.bias, 100 * b.bias_stderr);
+    EXPECT_GT(b.bias, a.bias + 4 * b.bias_stderr);
+}
+
+namespace {
+
+/// A closed box (the inside of a cube) that emits radiance Le everywhere and reflects rho.
+std::string furnace_box(float rho, float Le, const std::string &integrator) {
+    return fmt::format(R"(<scene version="3.0.0">
+    {}
+    <sensor type="perspective">
+        <float name="fov" value="60"/>
+        <transform name="to_world"><lookat origin="0, 0, 0" target="0, 0, -1" up="0, 1, 0"/></transform>
+        <film type="hdrfilm"><integer name="width" value="16"/><integer name="height" value="16"/>
+            <rfilter type="box"/></film>
+        <sampler type="independent"><integer name="sample_count" value="64"/></sampler>
+    </sensor>
+    <shape type="cube"><boolean name="flip_normals" value="true"/>
+        <bsdf type="diffuse"><rgb name="reflectance" value="{}"/></bsdf>
+        <emitter type="area"><rgb name="radiance" value="{}"/></emitter>
+    </shape>
+</scene>)",
+                       integrator, rho, Le);
+}
+
+} // namespace
+
+TEST(RadiosityFurnace, ClosedBoxReachesEOverOneMinusRho) {
+    // Every patch emits E = pi Le and sees only the box, so B = E / (1 - rho) everywhere.
+    const float rho = 0.6f, Le = 1;
+    const double B = Pi * Le / (1 - rho);
+    Scene scene(load_scene_string(furnace_box(rho, Le, "<integrator type=\"path\"/>")));
+    for (const char *solver : {"progressive", "hierarchical"}) {
+        PatchMesh mesh(scene, 0.6f);
+        SolveOptions o;
+        o.residual = 1e-5;
+        o.ff.samples = 256;
+        SolveStats st = std::string(solver) == "progressive"
+                            ? solve_progressive(scene, mesh, o)
+                            : solve_hierarchical(scene, mesh, o);
+        double worst = 0, mean = 0, area = 0;
+        for (uint32_t l : mesh.leaves()) {
+            const Element &e = mesh.elements()[l];
+            worst = std::max(worst, std::abs(e.B.mean() / B - 1));
+            mean += e.B.mean() * e.area, area += e.area;
+        }
+        mean /= area;
+        std::printf("%s: %zu patches, residual %.1e, mean B / (E / (1 - rho)) - 1 = %.2e, worst "
+                    "patch %.2e\n",
+                    solver, st.patches, st.residual, mean / B - 1, worst);
+        // A form factor between patches sharing an edge scatters by 0.08 / sqrt(rays) per
+        // ray (RadiosityFormFactor), and rho / (1 - rho) = 1.5 amplifies a patch's row sum.
+        EXPECT_NEAR(mean / B, 1, 2e-3) << solver;
+        EXPECT_LT(worst, 1e-2) << solver;
+    }
+    // The displays show radiance B / pi.
+    for (const char *display : {"gather", "direct"}) {
+        Image img = test::render_string(furnace_box(
+            rho, Le,
+            fmt::format(R"(<integrator type="radiosity"><string name="display" value="{}"/>
+                <float name="max_edge" value="0.3"/><float name="residual" value="1e-5"/></integrator>)",
+                        display)));
+        double sum = 0;
+        for (float v : img.data) sum += v;
+        sum /= img.data.size();
+        EXPECT_NEAR(sum, B / Pi, 1e-2 * B / Pi) << display;
+    }
+}
+
+namespace {
+
+/// A small lit room whose solution file, camera and wall colour are -D parameters.
+const char *SolutionScene = R"(<scene version="3.0.0">
+    <default name="save" value=""/>
+    <default name="load" value=""/>
+    <default name="eye" value="0, 1, 3"/>
+    <default name="wall" value="0.7"/>
+    <integrator type="radiosity">
+        <string name="save_solution" value="$save"/>
+        <string name="load_solution" value="$load"/>
+        <float name="max_edge" value="0.2"/>
+    </integrator>
+    <sensor type="perspective">
+        <float name="fov" value="60"/>
+        <transform name="to_world"><lookat origin="$eye" target="0, 1, 0" up="0, 1, 0"/></transform>
+        <film type="hdrfilm"><integer name="width" value="16"/><integer name="height" value="16"/>
+            <rfilter type="box"/></film>
+        <sampler type="independent"><integer name="sample_count" value="16"/></sampler>
+    </sensor>
+    <shape type="cube"><transform name="to_world"><translate y="1"/></transform>
+        <boolean name="flip_normals" value="true"/>
+        <bsdf type="diffuse"><rgb name="reflectance" value="$wall"/></bsdf></shape>
+    <shape type="rectangle"><transform name="to_world"><scale value="0.3"/><rotate x="1" angle="90"/>
+        <translate y="1.99"/></transform>
+        <emitter type="area"><rgb name="radiance" value="10"/></emitter></shape>
+</scene>)";
+
+} // namespace
+
+TEST(RadiositySolution, SavedSolutionRendersOtherCamerasAndAChangedSceneIsRefused) {
+    std::string scene = test::write_temp("room.xml", SolutionScene);
+    std::string dir = fs::path(scene).parent_path().string();
+    std::string sol = dir + "/room.radsol";
+    auto render = [&](const std::string &defines, const std::string &out) {
+        return test::run_radiant("render " + scene + " " + defines + " -o " + dir + "/" + out);
+    };
+    test::RunResult solved = render("-D save=" + sol, "solved.exr");
+    ASSERT_EQ(solved.exit_code, 0) << solved.output;
+    EXPECT_NE(solved.output.find("radiosity (hierarchical)"), std::string::npos);
+    ASSERT_TRUE(fs::exists(sol));
+
+    // The same view from the file is the same image; another camera renders without solving.
+    test::RunResult same = render("-D load=" + sol, "loaded.exr");
+    ASSERT_EQ(same.exit_code, 0) << same.output;
+    EXPECT_NE(same.output.find("not solving"), std::string::npos) << same.output;
+    EXPECT_EQ(same.output.find("radiosity (hierarchical)"), std::string::npos);
+    Image a = read_image(dir + "/solved.exr"), b = read_image(dir + "/loaded.exr");
+    EXPECT_EQ(a.data, b.data);
+    test::RunResult moved = render("-D load=" + sol + " -D eye=0.5,0.5,2.5", "moved.exr");
+    EXPECT_EQ(moved.exit_code, 0) << moved.output;
+    EXPECT_NE(moved.output.find("not solving"), std::string::npos) << moved.output;
+
+    // A changed material invalidates the file, with an error that says so.
+    test::RunResult changed = render("-D load=" + sol + " -D wall=0.5", "changed.exr");
+    EXPECT_NE(changed.exit_code, 0);
+    EXPECT_NE(changed.output.find("was solved for a different scene"), std::string::npos)
+        << changed.output;
+}
+
+TEST(RadiosityErrors, NonAreaEmittersAreRefusedAndNonDiffuseBSDFsWarn) {
+    const std::string point = test::scene_xml(
+        R"(<shape type="rectangle"/><emitter type="point"><point name="position" value="0, 0, 1"/></emitter>)",
+        8, 1, "<integrator type=\"radiosity\"/>");
+    try {
+        test::render_string(point);
+        FAIL() << "a point light was accepted";
+    } catch (const std::exception &e) {
+        EXPECT_NE(std::string(e.what()).find("only area lights"), std::string::npos) << e.what();
+    }
+    std::string metal = test::write_temp(
+        "metal.xml", test::scene_xml(R"(<shape type="rectangle"><bsdf type="roughconductor"/></shape>
+            <shape type="rectangle"><transform name="to_world"><translate z="1"/><rotate x="1" angle="180"/></transform>
+            <emitter type="area"><rgb name="radiance" value="1"/></emitter></shape>)",
+                                     8, 1, "<integrator type=\"radiosity\"/>"));
+    test::RunResult r = test::run_radiant("render " + metal + " -o " +
+                                          (fs::path(metal).parent_path() / "metal.exr").string());
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_NE(r.output.find("BSDF 'roughconductor' is not diffuse"), std::string::npos) << r.output;
 }

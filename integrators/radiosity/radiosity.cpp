@@ -86,11 +86,14 @@ public:
                                 ? solve_progressive(scene, *m_mesh, m_opts)
                                 : solve_hierarchical(scene, *m_mesh, m_opts);
             m_stats = st;
+            // With a bounce limit the solve stops at the limit, and the residual is the power
+            // of the last bounce kept, not a convergence measure.
             info("radiosity ({}): {} patches, {} elements, {} links, {} form factors, {} {}, "
-                 "residual {:.2e} of the emitted power, {:.2f} s, {:.1f} MiB",
+                 "{} {:.2e} of the emitted power, {:.2f} s, {:.1f} MiB",
                  m_solver, st.patches, st.elements, st.links, st.form_factors, st.iterations,
-                 m_solver == "progressive" ? "shots" : "iterations", st.residual, st.seconds,
-                 st.bytes / 1048576.0);
+                 m_solver == "progressive" ? "shots" : "iterations",
+                 m_opts.limited() ? "bounce-limited, last bounce" : "residual", st.residual,
+                 st.seconds, st.bytes / 1048576.0);
             if (!m_save.empty()) save_solution(m_save, *m_mesh, hash);
         }
         m_mesh->interpolate_vertices();
