@@ -101,8 +101,17 @@ void PatchMesh::evaluate(Element &el) {
             if (bs.wo.z > 0 && w.is_finite()) el.rho += w;
         }
     el.rho = el.rho / float(n * n);
+    static std::set<const BSDF *> warned, warned_back;
+    // Patches are one-sided: a BSDF that also reflects light arriving at its back (twosided)
+    // is shown black there.
+    SurfaceInteraction back = si;
+    back.wi = Vector3f(0, 0, -1);
+    auto [bb, wb] = bsdf->sample({}, back, 0.5f, {0.5f, 0.5f});
+    if (!wb.is_black() && bb.wo.z < 0 && warned_back.insert(bsdf).second)
+        warn("radiosity: BSDF '{}' reflects on its back side too; radiosity patches are "
+             "one-sided, so that side is black",
+             bsdf->plugin_name());
     if (bsdf->flags() != DiffuseReflection) {
-        static std::set<const BSDF *> warned;
         if (warned.insert(bsdf).second)
             warn("radiosity: BSDF '{}'{} is not diffuse; its albedo at normal incidence ({:.3f}, "
                  "{:.3f}, {:.3f}) is used as a diffuse reflectance",

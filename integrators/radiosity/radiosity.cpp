@@ -89,7 +89,7 @@ public:
             // With a bounce limit the solve stops at the limit, and the residual is the power
             // of the last bounce kept, not a convergence measure.
             info("radiosity ({}): {} patches, {} elements, {} links, {} form factors, {} {}, "
-                 "{} {:.2e} of the emitted power, {:.2f} s, {:.1f} MiB",
+                 "{} {:.2e} of the emitted power, {:.2f} s, {:.3f} MiB",
                  m_solver, st.patches, st.elements, st.links, st.form_factors, st.iterations,
                  m_solver == "progressive" ? "shots" : "iterations",
                  m_opts.limited() ? "bounce-limited, last bounce" : "residual", st.residual,
