@@ -234,7 +234,7 @@ TEST(RadiosityReference, RelMSEFallsWithRefinementAndStaysUnderTheBoundAtTheDefa
         const char *name;
         double bound;
     };
-    for (const Case &c : {Case{"cornell-box", 1.5 * 0.00228}, Case{"indirect-room", 1.5 * 0.179}}) {
+    for (const Case &c : {Case{"cornell-box", 1.5 * 0.00223}, Case{"indirect-room", 1.5 * 0.0941}}) {
         test::RefScene s = ref_scene(c.name);
         Estimate ref = test::read_reference(Root, s);
         std::vector<double> patches, err;

@@ -31,13 +31,14 @@ public:
         : m_scene(scene), m_mesh(mesh), m_o(o), m_power(emitted_power(mesh)) {}
 
     /// Whether the link from q to p is to be split; a partially occluded link (some of its
-    /// form factor's rays blocked) is refined at an eight times lower power.
+    /// form factor's rays blocked) is refined down to a 64 times lower power: occlusion
+    /// boundaries are where coarse elements leak light through walls.
     bool wants_refinement(uint32_t p, uint32_t q, bool partial = false) const {
         const auto &el = m_mesh.elements();
         if (!m_mesh.can_subdivide(p) && !m_mesh.can_subdivide(q)) return false;
         float F = std::min(1.f, solid_angle(el[p].centroid(), el[q].p) * InvPi);
         if (F > m_o.epsilon_f) return true;
-        double threshold = m_o.epsilon_bf * m_power * (partial ? 0.125 : 1);
+        double threshold = m_o.epsilon_bf * m_power * (partial ? 1.0 / 64 : 1);
         return F * el[p].area * (el[p].rho * el[q].B).mean() > threshold;
     }
 
