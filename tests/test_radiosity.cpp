@@ -80,8 +80,8 @@ double perpendicular_rectangles(double w, double h, double l) {
     double b = std::pow(W2 * (1 + S) / ((1 + W2) * S), W2);
     double c = std::pow(H2 * (1 + S) / ((1 + H2) * S), H2);
     return 1 / (Pi * W) *
-           (W * std::atan(1 / W) + H * std::atan(1 / H) - std::sqrt(S) * std::atan(1 / std::sqrt(S)) +
-            0.25 * std::log(a * b * c));
+           (W * std::atan(1 / W) + H * std::atan(1 / H) -
+            std::sqrt(S) * std::atan(1 / std::sqrt(S)) + 0.25 * std::log(a * b * c));
 }
 
 /// Whether `m` agrees with `exact` within 4 standard errors (p ~ 6e-5 two-sided per check).
@@ -148,7 +148,8 @@ TEST(RadiosityFormFactor, DifferentialAreaToCoaxialDisk) {
             Rng rng(uint64_t(r) + 7);
             double F = 0;
             for (auto &t : fan)
-                F += point_form_factor(nullptr, Point3f(0, 0, 0), Normal3f(0, 0, 1), t.data(), rng, o)
+                F += point_form_factor(nullptr, Point3f(0, 0, 0), Normal3f(0, 0, 1), t.data(), rng,
+                                       o)
                          .value;
             sum += F, sum2 += F * F;
         }
@@ -215,7 +216,8 @@ size_t uniform_patches(const test::RefScene &s, float max_edge) {
 /// Least-squares slope of log(y) against log(x).
 double loglog_slope(const std::vector<double> &x, const std::vector<double> &y) {
     double mx = 0, my = 0, sxx = 0, sxy = 0;
-    for (size_t i = 0; i < x.size(); ++i) mx += std::log(x[i]) / x.size(), my += std::log(y[i]) / x.size();
+    for (size_t i = 0; i < x.size(); ++i)
+        mx += std::log(x[i]) / x.size(), my += std::log(y[i]) / x.size();
     for (size_t i = 0; i < x.size(); ++i) {
         double dx = std::log(x[i]) - mx;
         sxx += dx * dx, sxy += dx * (std::log(y[i]) - my);
@@ -234,7 +236,8 @@ TEST(RadiosityReference, RelMSEFallsWithRefinementAndStaysUnderTheBoundAtTheDefa
         const char *name;
         double bound;
     };
-    for (const Case &c : {Case{"cornell-box", 1.5 * 0.00223}, Case{"indirect-room", 1.5 * 0.0941}}) {
+    for (const Case &c :
+         {Case{"cornell-box", 1.5 * 0.00223}, Case{"indirect-room", 1.5 * 0.0941}}) {
         test::RefScene s = ref_scene(c.name);
         Estimate ref = test::read_reference(Root, s);
         std::vector<double> patches, err;
@@ -273,9 +276,9 @@ TEST(RadiosityReference, BounceLimitMatchesThePathTracersMaxDepth) {
     test::RefScene s = ref_scene("cornell-box");
     Estimate ref = test::read_reference(Root, s);
     Estimate limited = render_radiosity(s, "", 256);
-    Estimate all = test::render_reference_scene(Root, s, {{"max_depth", "-1"}},
-                                                test::PathIntegratorTag,
-                                                "<integrator type=\"radiosity\">", 256, 1);
+    Estimate all =
+        test::render_reference_scene(Root, s, {{"max_depth", "-1"}}, test::PathIntegratorTag,
+                                     "<integrator type=\"radiosity\">", 256, 1);
     CompareResult a = compare(limited, ref), b = compare(all, ref);
     std::printf("cornell-box: max_depth 6 bias %.3f%% +- %.3f%%, all bounces bias %.3f%% +- "
                 "%.3f%%\n",
@@ -285,23 +288,29 @@ TEST(RadiosityReference, BounceLimitMatchesThePathTracersMaxDepth) {
 
 namespace {
 
+/// A 16x16 box-filtered camera with a 60-degree view from `eye` towards `target`.
+std::string small_sensor(const std::string &eye, const std::string &target, int spp) {
+    return fmt::format(R"(<sensor type="perspective">
+        <float name="fov" value="60"/>
+        <transform name="to_world"><lookat origin="{}" target="{}" up="0, 1, 0"/></transform>
+        <film type="hdrfilm"><integer name="width" value="16"/><integer name="height" value="16"/>
+            <rfilter type="box"/></film>
+        <sampler type="independent"><integer name="sample_count" value="{}"/></sampler>
+    </sensor>)",
+                       eye, target, spp);
+}
+
 /// A closed box (the inside of a cube) that emits radiance Le everywhere and reflects rho.
 std::string furnace_box(float rho, float Le, const std::string &integrator) {
     return fmt::format(R"(<scene version="3.0.0">
     {}
-    <sensor type="perspective">
-        <float name="fov" value="60"/>
-        <transform name="to_world"><lookat origin="0, 0, 0" target="0, 0, -1" up="0, 1, 0"/></transform>
-        <film type="hdrfilm"><integer name="width" value="16"/><integer name="height" value="16"/>
-            <rfilter type="box"/></film>
-        <sampler type="independent"><integer name="sample_count" value="64"/></sampler>
-    </sensor>
+    {}
     <shape type="cube"><boolean name="flip_normals" value="true"/>
         <bsdf type="diffuse"><rgb name="reflectance" value="{}"/></bsdf>
         <emitter type="area"><rgb name="radiance" value="{}"/></emitter>
     </shape>
 </scene>)",
-                       integrator, rho, Le);
+                       integrator, small_sensor("0, 0, 0", "0, 0, -1", 64), rho, Le);
 }
 
 } // namespace
@@ -316,9 +325,8 @@ TEST(RadiosityFurnace, ClosedBoxReachesEOverOneMinusRho) {
         SolveOptions o;
         o.residual = 1e-5;
         o.ff.samples = 256;
-        SolveStats st = std::string(solver) == "progressive"
-                            ? solve_progressive(scene, mesh, o)
-                            : solve_hierarchical(scene, mesh, o);
+        SolveStats st = std::string(solver) == "progressive" ? solve_progressive(scene, mesh, o)
+                                                             : solve_hierarchical(scene, mesh, o);
         double worst = 0, mean = 0, area = 0;
         for (uint32_t l : mesh.leaves()) {
             const Element &e = mesh.elements()[l];
@@ -351,7 +359,7 @@ TEST(RadiosityFurnace, ClosedBoxReachesEOverOneMinusRho) {
 namespace {
 
 /// A small lit room whose solution file, camera and wall colour are -D parameters.
-const char *SolutionScene = R"(<scene version="3.0.0">
+const std::string SolutionScene = std::string(R"(<scene version="3.0.0">
     <default name="save" value=""/>
     <default name="load" value=""/>
     <default name="eye" value="0, 1, 3"/>
@@ -361,13 +369,7 @@ const char *SolutionScene = R"(<scene version="3.0.0">
         <string name="load_solution" value="$load"/>
         <float name="max_edge" value="0.2"/>
     </integrator>
-    <sensor type="perspective">
-        <float name="fov" value="60"/>
-        <transform name="to_world"><lookat origin="$eye" target="0, 1, 0" up="0, 1, 0"/></transform>
-        <film type="hdrfilm"><integer name="width" value="16"/><integer name="height" value="16"/>
-            <rfilter type="box"/></film>
-        <sampler type="independent"><integer name="sample_count" value="16"/></sampler>
-    </sensor>
+    )") + small_sensor("$eye", "0, 1, 0", 16) + R"(
     <shape type="cube"><transform name="to_world"><translate y="1"/></transform>
         <boolean name="flip_normals" value="true"/>
         <bsdf type="diffuse"><rgb name="reflectance" value="$wall"/></bsdf></shape>
@@ -419,10 +421,11 @@ TEST(RadiosityErrors, NonAreaEmittersAreRefusedAndNonDiffuseBSDFsWarn) {
         EXPECT_NE(std::string(e.what()).find("only area lights"), std::string::npos) << e.what();
     }
     std::string metal = test::write_temp(
-        "metal.xml", test::scene_xml(R"(<shape type="rectangle"><bsdf type="roughconductor"/></shape>
+        "metal.xml",
+        test::scene_xml(R"(<shape type="rectangle"><bsdf type="roughconductor"/></shape>
             <shape type="rectangle"><transform name="to_world"><translate z="1"/><rotate x="1" angle="180"/></transform>
             <emitter type="area"><rgb name="radiance" value="1"/></emitter></shape>)",
-                                     8, 1, "<integrator type=\"radiosity\"/>"));
+                        8, 1, "<integrator type=\"radiosity\"/>"));
     test::RunResult r = test::run_radiant("render " + metal + " -o " +
                                           (fs::path(metal).parent_path() / "metal.exr").string());
     EXPECT_EQ(r.exit_code, 0) << r.output;

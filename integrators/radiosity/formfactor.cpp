@@ -56,8 +56,7 @@ V3 to_v3(Vector3f v) {
 
 /// A direction uniform in the spherical triangle of unit vectors (a, b, c), of solid angle
 /// `area` (Arvo 1995, in pbrt-v4's formulation); false when the triangle is too small for it.
-bool sample_spherical_triangle(V3 a, V3 b, V3 c, double u0, double u1, Vector3f &w,
-                               double &area) {
+bool sample_spherical_triangle(V3 a, V3 b, V3 c, double u0, double u1, Vector3f &w, double &area) {
     V3 nab = cross(a, b), nbc = cross(b, c), nca = cross(c, a);
     if (dot(nab, nab) < 1e-24 || dot(nbc, nbc) < 1e-24 || dot(nca, nca) < 1e-24) return false;
     nab = normalize(nab), nbc = normalize(nbc), nca = normalize(nca);
@@ -141,8 +140,8 @@ bool may_see(const Point3f a[3], Normal3f na, const Point3f b[3], Normal3f nb) {
     return in_front(b, a[0], na) && in_front(a, b[0], nb);
 }
 
-FormFactorEstimate point_form_factor(const Scene *scene, Point3f x, Normal3f n,
-                                     const Point3f p[3], Rng &rng, const FormFactorOptions &o) {
+FormFactorEstimate point_form_factor(const Scene *scene, Point3f x, Normal3f n, const Point3f p[3],
+                                     Rng &rng, const FormFactorOptions &o) {
     Normal3f np = normal_of(p);
     if (dot(x - p[0], np) <= 0) return {};
     // Jittered strata over the square that maps to the spherical triangle.

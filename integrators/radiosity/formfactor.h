@@ -48,8 +48,8 @@ struct FormFactorEstimate {
 
 /// Point-to-triangle form factor from x with normal n to triangle p (one-sided: zero when x
 /// is behind it).
-FormFactorEstimate point_form_factor(const Scene *scene, Point3f x, Normal3f n,
-                                     const Point3f p[3], Rng &rng, const FormFactorOptions &o);
+FormFactorEstimate point_form_factor(const Scene *scene, Point3f x, Normal3f n, const Point3f p[3],
+                                     Rng &rng, const FormFactorOptions &o);
 
 /// Element-to-element form factor F(a -> b): the fraction of a's outgoing diffuse power that
 /// reaches b, averaged over points stratified over a.

@@ -55,13 +55,12 @@ public:
             return;
         }
         const auto &el = m_mesh.elements();
-        bool split_q = m_mesh.can_subdivide(q) &&
-                       (!m_mesh.can_subdivide(p) || el[q].area > el[p].area);
+        bool split_q =
+            m_mesh.can_subdivide(q) && (!m_mesh.can_subdivide(p) || el[q].area > el[p].area);
         uint32_t s = split_q ? q : p;
         m_mesh.subdivide(s);
         uint32_t c = m_mesh.elements()[s].child;
-        for (uint32_t k = 0; k < 4; ++k)
-            split_q ? refine(p, c + k, out) : refine(c + k, q, out);
+        for (uint32_t k = 0; k < 4; ++k) split_q ? refine(p, c + k, out) : refine(c + k, q, out);
     }
 
     /// Casts the form factors of the links that have none yet.

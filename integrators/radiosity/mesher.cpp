@@ -14,8 +14,8 @@
 namespace radiant::radiosity {
 
 float Element::longest_edge() const {
-    return std::sqrt(std::max({squared_norm(p[1] - p[0]), squared_norm(p[2] - p[1]),
-                               squared_norm(p[0] - p[2])}));
+    return std::sqrt(std::max(
+        {squared_norm(p[1] - p[0]), squared_norm(p[2] - p[1]), squared_norm(p[0] - p[2])}));
 }
 
 namespace {
@@ -61,7 +61,8 @@ PatchMesh::PatchMesh(const Scene &scene, float max_edge) : m_scene(&scene) {
             // vertex normals against its winding (some OBJ files), they decide.
             if (!tm.normals.empty()) {
                 Vector3f ns = tm.normals[idx[0]] + tm.normals[idx[1]] + tm.normals[idx[2]];
-                Point3f a = tm.positions[idx[0]], b = tm.positions[idx[1]], c = tm.positions[idx[2]];
+                Point3f a = tm.positions[idx[0]], b = tm.positions[idx[1]],
+                        c = tm.positions[idx[2]];
                 if (dot(ns, cross(b - a, c - a)) < 0) std::swap(idx[1], idx[2]);
             }
             Element e = make_element(tm.positions[idx[0]], tm.positions[idx[1]],
@@ -175,10 +176,14 @@ uint32_t PatchMesh::locate(const SurfaceInteraction &si, float &b1, float &b2) c
     barycentrics(m_elems[e].p, si.p, b1, b2);
     while (!m_elems[e].is_leaf()) {
         uint32_t c = m_elems[e].child;
-        if (b1 >= 0.5f) e = c + 1, b1 = 2 * b1 - 1, b2 = 2 * b2;
-        else if (b2 >= 0.5f) e = c + 2, b1 = 2 * b1, b2 = 2 * b2 - 1;
-        else if (b1 + b2 <= 0.5f) e = c, b1 = 2 * b1, b2 = 2 * b2;
-        else e = c + 3, b1 = 1 - 2 * b1, b2 = 1 - 2 * b2;
+        if (b1 >= 0.5f)
+            e = c + 1, b1 = 2 * b1 - 1, b2 = 2 * b2;
+        else if (b2 >= 0.5f)
+            e = c + 2, b1 = 2 * b1, b2 = 2 * b2 - 1;
+        else if (b1 + b2 <= 0.5f)
+            e = c, b1 = 2 * b1, b2 = 2 * b2;
+        else
+            e = c + 3, b1 = 1 - 2 * b1, b2 = 1 - 2 * b2;
     }
     return e;
 }
@@ -202,9 +207,13 @@ void PatchMesh::interpolate_vertices() {
     std::map<Key, std::pair<Color, float>> acc;
     auto key = [&](const Element &e, int k) {
         Point3f p = e.p[k];
-        return Key{int64_t(m_sources[e.source].shape_index), std::llround(p.x / q),
-                   std::llround(p.y / q), std::llround(p.z / q), std::lround(e.n.x * 4),
-                   std::lround(e.n.y * 4), std::lround(e.n.z * 4)};
+        return Key{int64_t(m_sources[e.source].shape_index),
+                   std::llround(p.x / q),
+                   std::llround(p.y / q),
+                   std::llround(p.z / q),
+                   std::lround(e.n.x * 4),
+                   std::lround(e.n.y * 4),
+                   std::lround(e.n.z * 4)};
     };
     std::vector<uint32_t> leaf = leaves();
     for (uint32_t l : leaf)

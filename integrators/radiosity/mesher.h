@@ -7,8 +7,8 @@
 #include "radiant/color.h"
 #include "radiant/interaction.h"
 
-#include <cstdint>
 #include <array>
+#include <cstdint>
 #include <vector>
 
 namespace radiant {

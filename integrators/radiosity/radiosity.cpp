@@ -43,13 +43,15 @@ public:
         if (!(m_max_edge > 0 && m_max_edge <= 10))
             throw props.error("max_edge", "max_edge must be in (0, 10] (relative to the scene)");
         int64_t ff = props.get_int("ff_samples", 16);
-        if (ff < 1 || ff > 65536) throw props.error("ff_samples", "ff_samples must be in [1, 65536]");
+        if (ff < 1 || ff > 65536)
+            throw props.error("ff_samples", "ff_samples must be in [1, 65536]");
         m_opts.ff.samples = uint32_t(ff);
         m_opts.residual = props.get_float("residual", 1e-3f);
         m_opts.epsilon_bf = props.get_float("epsilon_bf", 1e-4f);
         m_opts.epsilon_f = props.get_float("epsilon_f", 0.5f);
         if (!(m_opts.residual > 0)) throw props.error("residual", "residual must be positive");
-        if (!(m_opts.epsilon_bf > 0)) throw props.error("epsilon_bf", "epsilon_bf must be positive");
+        if (!(m_opts.epsilon_bf > 0))
+            throw props.error("epsilon_bf", "epsilon_bf must be positive");
         if (!(m_opts.epsilon_f > 0)) throw props.error("epsilon_f", "epsilon_f must be positive");
         m_opts.ambient = props.get_bool("ambient", true);
         m_save = props.get_string("save_solution", "");
@@ -79,13 +81,11 @@ public:
         uint64_t hash = solution_hash(*m_mesh, m_opts.bounces);
         if (!m_load.empty()) {
             load_solution(m_load, *m_mesh, hash);
-            info("radiosity: loaded the solution from '{}' ({} elements), not solving",
-                 m_load, m_mesh->elements().size());
+            info("radiosity: loaded the solution from '{}' ({} elements), not solving", m_load,
+                 m_mesh->elements().size());
         } else {
-            SolveStats st = m_solver == "progressive"
-                                ? solve_progressive(scene, *m_mesh, m_opts)
-                                : solve_hierarchical(scene, *m_mesh, m_opts);
-            m_stats = st;
+            SolveStats st = m_solver == "progressive" ? solve_progressive(scene, *m_mesh, m_opts)
+                                                      : solve_hierarchical(scene, *m_mesh, m_opts);
             // With a bounce limit the solve stops at the limit, and the residual is the power
             // of the last bounce kept, not a convergence measure.
             info("radiosity ({}): {} patches, {} elements, {} links, {} form factors, {} {}, "
@@ -136,15 +136,12 @@ public:
         return B * InvPi;
     }
 
-    const SolveStats &stats() const { return m_stats; }
-
 private:
     uint32_t m_max_depth;
     std::string m_solver, m_save, m_load;
     bool m_gather;
     float m_max_edge;
     SolveOptions m_opts;
-    SolveStats m_stats;
     std::unique_ptr<PatchMesh> m_mesh;
 };
 
