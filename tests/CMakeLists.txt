@@ -107,6 +107,7 @@ target_sources(test_radiosity PRIVATE
   ${PROJECT_SOURCE_DIR}/integrators/radiosity/formfactor.cpp
   ${PROJECT_SOURCE_DIR}/integrators/radiosity/progressive.cpp
   ${PROJECT_SOURCE_DIR}/integrators/radiosity/hierarchical.cpp
+  ${PROJECT_SOURCE_DIR}/integrators/radiosity/stochastic.cpp
   ${PROJECT_SOURCE_DIR}/integrators/radiosity/solution_io.cpp)
 target_include_directories(test_radiosity PRIVATE ${PROJECT_SOURCE_DIR}/integrators/radiosity)
 target_link_libraries(test_radiosity PRIVATE TBB::tbb)

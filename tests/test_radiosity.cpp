@@ -259,15 +259,18 @@ TEST(RadiosityReference, RelMSEFallsWithRefinementAndStaysUnderTheBoundAtTheDefa
     }
 }
 
-// Progressive refinement on the coarsest mesh agrees with the hierarchical solver there.
-TEST(RadiosityReference, ProgressiveRefinementOnACoarseMesh) {
+// The shooting solvers on the coarsest mesh agree with the hierarchical solver there (relMSE
+// 0.0110; bounds 1.5x each one's measured value, 0.0111 and 0.0105).
+TEST(RadiosityReference, ShootingSolversOnACoarseMesh) {
     test::RefScene s = ref_scene("cornell-box");
     Estimate ref = test::read_reference(Root, s);
-    Estimate e = render_radiosity(
-        s, param("string", "solver", "progressive") + param("float", "max_edge", "0.4"), 256);
-    double err = compare(e, ref).relmse;
-    std::printf("cornell-box, progressive, max_edge 0.4: relMSE %.5f\n", err);
-    EXPECT_LT(err, 1.5 * 0.0111);
+    for (auto [solver, measured] : {std::pair{"progressive", 0.0111}, {"stochastic", 0.0105}}) {
+        Estimate e = render_radiosity(
+            s, param("string", "solver", solver) + param("float", "max_edge", "0.4"), 256);
+        double err = compare(e, ref).relmse;
+        std::printf("cornell-box, %s, max_edge 0.4: relMSE %.5f\n", solver, err);
+        EXPECT_LT(err, 1.5 * measured) << solver;
+    }
 }
 
 // Radiosity's max_depth keeps the path tracer's meaning; solving all bounces against the
@@ -320,13 +323,16 @@ TEST(RadiosityFurnace, ClosedBoxReachesEOverOneMinusRho) {
     const float rho = 0.6f, Le = 1;
     const double B = Pi * Le / (1 - rho);
     Scene scene(load_scene_string(furnace_box(rho, Le, "<integrator type=\"path\"/>")));
-    for (const char *solver : {"progressive", "hierarchical"}) {
+    for (std::string solver : {"progressive", "hierarchical", "stochastic"}) {
         PatchMesh mesh(scene, 0.6f);
         SolveOptions o;
         o.residual = 1e-5;
         o.ff.samples = 256;
-        SolveStats st = std::string(solver) == "progressive" ? solve_progressive(scene, mesh, o)
-                                                             : solve_hierarchical(scene, mesh, o);
+        // Stochastic Jacobi's rays sample the form factors: 65536 per patch at first.
+        o.rays_per_patch = 1 << 16;
+        SolveStats st = solver == "progressive"  ? solve_progressive(scene, mesh, o)
+                        : solver == "stochastic" ? solve_stochastic(scene, mesh, o)
+                                                 : solve_hierarchical(scene, mesh, o);
         double worst = 0, mean = 0, area = 0;
         for (uint32_t l : mesh.leaves()) {
             const Element &e = mesh.elements()[l];
@@ -336,7 +342,7 @@ TEST(RadiosityFurnace, ClosedBoxReachesEOverOneMinusRho) {
         mean /= area;
         std::printf("%s: %zu patches, residual %.1e, mean B / (E / (1 - rho)) - 1 = %.2e, worst "
                     "patch %.2e\n",
-                    solver, st.patches, st.residual, mean / B - 1, worst);
+                    solver.c_str(), st.patches, st.residual, mean / B - 1, worst);
         // A form factor between patches sharing an edge scatters by 0.08 / sqrt(rays) per
         // ray (RadiosityFormFactor), and rho / (1 - rho) = 1.5 amplifies a patch's row sum.
         EXPECT_NEAR(mean / B, 1, 2e-3) << solver;
@@ -369,7 +375,8 @@ const std::string SolutionScene = std::string(R"(<scene version="3.0.0">
         <string name="load_solution" value="$load"/>
         <float name="max_edge" value="0.2"/>
     </integrator>
-    )") + small_sensor("$eye", "0, 1, 0", 16) + R"(
+    )") + small_sensor("$eye", "0, 1, 0", 16) +
+                                  R"(
     <shape type="cube"><transform name="to_world"><translate y="1"/></transform>
         <boolean name="flip_normals" value="true"/>
         <bsdf type="diffuse"><rgb name="reflectance" value="$wall"/></bsdf></shape>

@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
-"""Scaling of the radiosity solvers on the Cornell box: solve time, links or form factors, and
-memory against the patch count, for hierarchical radiosity and progressive refinement.
+"""Scaling of the radiosity solvers on the Cornell box: solve time, links or form factors (rays
+for stochastic Jacobi), and memory against the patch count, for hierarchical radiosity,
+progressive refinement and stochastic Jacobi.
 
     .venv/bin/python tools/radiosity_scaling.py [--out docs/validation/radiosity-scaling.png]
 
@@ -55,6 +56,7 @@ def main():
         "hierarchical, epsilon_bf 1e-4": ("hierarchical", "1e-4", [0.8, 0.4, 0.2, 0.1, 0.05, 0.025]),
         "hierarchical, epsilon_bf 1e-5": ("hierarchical", "1e-5", [0.8, 0.4, 0.2, 0.1, 0.05]),
         "progressive, residual 1e-2": ("progressive", None, [0.8, 0.4, 0.28, 0.2, 0.14, 0.1]),
+        "stochastic Jacobi, residual 1e-2": ("stochastic", None, [0.8, 0.4, 0.2, 0.1, 0.05, 0.025]),
     }
     results = {}
     print("| solver | max_edge | patches | links | form factors | iterations | residual | "
@@ -85,7 +87,7 @@ def main():
     ax[0].loglog(n, n * n, "k:", label="n^2")
     ax[0].loglog(n, 20 * n, "k--", label="20 n")
     ax[0].axhline(36 * 36, color="grey", lw=0.8, label="k^2 (k = 36 input triangles)")
-    ax[0].set_ylabel("form factors cast")
+    ax[0].set_ylabel("form factors cast (stochastic: rays)")
     ax[1].set_ylabel("solve seconds (one core)")
     ax[2].set_ylabel("solver memory (MiB)")
     for a in ax:

@@ -1,2 +1,2 @@
 radiant_add_plugin(radiosity SOURCES radiosity.cpp mesher.cpp formfactor.cpp progressive.cpp
-  hierarchical.cpp solution_io.cpp LIBS TBB::tbb)
+  hierarchical.cpp stochastic.cpp solution_io.cpp LIBS TBB::tbb)

@@ -67,10 +67,11 @@ PatchMesh::PatchMesh(const Scene &scene, float max_edge) : m_scene(&scene) {
             }
             Element e = make_element(tm.positions[idx[0]], tm.positions[idx[1]],
                                      tm.positions[idx[2]], uint32_t(m_sources.size()), 0);
-            if (!(e.area > 0)) continue;
+            // A triangle too thin for float area stays (so that hits' primitive indices keep
+            // pointing at their triangles) but neither reflects nor emits.
             m_sources.push_back(src);
             m_elems.push_back(e);
-            evaluate(m_elems.back());
+            if (e.area > 0) evaluate(m_elems.back());
         }
         m_shape_count.push_back(uint32_t(m_sources.size()) - m_shape_first.back());
     }
@@ -225,7 +226,7 @@ void PatchMesh::interpolate_vertices() {
     for (uint32_t l : leaf)
         for (int k = 0; k < 3; ++k) {
             auto &[sum, w] = acc[key(m_elems[l], k)];
-            m_corner[3 * l + k] = sum / w;
+            m_corner[3 * l + k] = w > 0 ? sum / w : Color();
         }
 }
 

@@ -58,7 +58,9 @@ public:
     /// Subdivides every tree until all leaves have the patch size.
     void subdivide_uniformly();
     /// Whether an element may be subdivided further.
-    bool can_subdivide(uint32_t e) const { return m_elems[e].longest_edge() > m_max_edge; }
+    bool can_subdivide(uint32_t e) const {
+        return m_elems[e].area > 0 && m_elems[e].longest_edge() > m_max_edge;
+    }
 
     /// The leaf under a surface point of a ray hit, with barycentrics inside that leaf.
     uint32_t locate(const SurfaceInteraction &si, float &b1, float &b2) const;

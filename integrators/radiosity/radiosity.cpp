@@ -33,8 +33,9 @@ public:
         // which radiosity refuses, so it changes nothing.
         props.get_bool("hide_emitters", false);
         m_solver = props.get_string("solver", "hierarchical");
-        if (m_solver != "hierarchical" && m_solver != "progressive")
-            throw props.error("solver", "solver must be 'hierarchical' or 'progressive'");
+        if (m_solver != "hierarchical" && m_solver != "progressive" && m_solver != "stochastic")
+            throw props.error("solver",
+                              "solver must be 'hierarchical', 'progressive' or 'stochastic'");
         std::string display = props.get_string("display", "gather");
         if (display != "gather" && display != "direct")
             throw props.error("display", "display must be 'gather' or 'direct'");
@@ -54,6 +55,9 @@ public:
             throw props.error("epsilon_bf", "epsilon_bf must be positive");
         if (!(m_opts.epsilon_f > 0)) throw props.error("epsilon_f", "epsilon_f must be positive");
         m_opts.ambient = props.get_bool("ambient", true);
+        int64_t rays = props.get_int("rays_per_patch", 256);
+        if (rays < 1) throw props.error("rays_per_patch", "rays_per_patch must be positive");
+        m_opts.rays_per_patch = uint32_t(rays);
         m_save = props.get_string("save_solution", "");
         m_load = props.get_string("load_solution", "");
         if (!m_save.empty() && !m_load.empty())
@@ -84,16 +88,19 @@ public:
             info("radiosity: loaded the solution from '{}' ({} elements), not solving", m_load,
                  m_mesh->elements().size());
         } else {
-            SolveStats st = m_solver == "progressive" ? solve_progressive(scene, *m_mesh, m_opts)
-                                                      : solve_hierarchical(scene, *m_mesh, m_opts);
-            // With a bounce limit the solve stops at the limit, and the residual is the power
-            // of the last bounce kept, not a convergence measure.
+            SolveStats st = m_solver == "progressive"  ? solve_progressive(scene, *m_mesh, m_opts)
+                            : m_solver == "stochastic" ? solve_stochastic(scene, *m_mesh, m_opts)
+                                                       : solve_hierarchical(scene, *m_mesh, m_opts);
+            // With a bounce limit the iterative solvers stop at the limit, and their residual
+            // is the power of the last bounce kept, not a convergence measure (progressive
+            // refinement still shoots until its unshot power within the limit is small).
             info("radiosity ({}): {} patches, {} elements, {} links, {} form factors, {} {}, "
                  "{} {:.2e} of the emitted power, {:.2f} s, {:.3f} MiB",
                  m_solver, st.patches, st.elements, st.links, st.form_factors, st.iterations,
                  m_solver == "progressive" ? "shots" : "iterations",
-                 m_opts.limited() ? "bounce-limited, last bounce" : "residual", st.residual,
-                 st.seconds, st.bytes / 1048576.0);
+                 m_opts.limited() && m_solver != "progressive" ? "bounce-limited, last bounce"
+                                                               : "residual",
+                 st.residual, st.seconds, st.bytes / 1048576.0);
             if (!m_save.empty()) save_solution(m_save, *m_mesh, hash);
         }
         m_mesh->interpolate_vertices();

@@ -20,6 +20,9 @@ struct SolveOptions {
     /// Hierarchical refinement thresholds: brightness-weighted (power a link carries, relative
     /// to the emitted power) and form factor.
     double epsilon_bf = 1e-4, epsilon_f = 0.5;
+    /// Stochastic Jacobi: rays per patch in the first iteration (later ones shoot fewer, in
+    /// proportion to the power left).
+    uint32_t rays_per_patch = 256;
     /// Progressive refinement's ambient term (Cohen et al. 1988) added to the final solution.
     bool ambient = true;
     uint64_t seed = 0;
@@ -34,6 +37,9 @@ struct SolveStats {
 
 /// Progressive refinement (Cohen et al. 1988) over the uniformly subdivided mesh.
 SolveStats solve_progressive(const Scene &scene, PatchMesh &mesh, const SolveOptions &o);
+/// Stochastic Jacobi radiosity (Bekaert et al.) over the uniformly subdivided mesh; its
+/// "form factors" are the rays shot.
+SolveStats solve_stochastic(const Scene &scene, PatchMesh &mesh, const SolveOptions &o);
 /// Hierarchical radiosity (Hanrahan, Salzman and Aupperle 1991) with BF refinement.
 SolveStats solve_hierarchical(const Scene &scene, PatchMesh &mesh, const SolveOptions &o);
 
