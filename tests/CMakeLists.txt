@@ -54,6 +54,15 @@ set_target_properties(test_whitted_nofresnel PROPERTIES OUTPUT_NAME whitted_nofr
 # ones (delta and ratio tracking), to check those estimators against the analytic transmittance.
 radiant_integrator_variant(volpath volpath_nomis RADIANT_TEST_DROP_NEE_MIS broken)
 radiant_integrator_variant(volpath volpath_tracking RADIANT_TEST_TRACKING reference)
+# SPPM with its density-estimation kernel's normalisation 10% too large.
+add_library(test_sppm_badkernel MODULE ${PROJECT_SOURCE_DIR}/integrators/photon/sppm.cpp
+  ${PROJECT_SOURCE_DIR}/integrators/photon/photons.cpp)
+target_link_libraries(test_sppm_badkernel PRIVATE radiant::core TBB::tbb)
+target_compile_definitions(test_sppm_badkernel PRIVATE RADIANT_PLUGIN_NAME="sppm_badkernel"
+  RADIANT_TEST_KERNEL_SCALE=1.1f)
+set_target_properties(test_sppm_badkernel PROPERTIES OUTPUT_NAME sppm_badkernel PREFIX ""
+  SUFFIX ".so" CXX_VISIBILITY_PRESET hidden
+  LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests/plugins/broken)
 
 add_library(radiant-testlib STATIC common.cpp)
 target_link_libraries(radiant-testlib PUBLIC radiant::core radiant-check GTest::gtest Boost::headers)
@@ -72,6 +81,7 @@ function(radiant_test name)
   add_dependencies(${name} radiant test_bad_abi test_probe_first test_probe_second test_path_nomis
     test_whitted_nofresnel
     test_path_cosine test_not_a_plugin test_throwing test_volpath_tracking test_volpath_nomis
+    test_sppm_badkernel
     ${plugins})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
@@ -108,3 +118,9 @@ radiant_test(test_textures)
 radiant_test(test_classic)
 radiant_test(test_media)
 radiant_test(test_subsurface)
+radiant_test(test_photon)
+# The photon helpers (record, tracing, k-d tree) are tested directly.
+target_sources(test_photon PRIVATE ${PROJECT_SOURCE_DIR}/integrators/photon/photons.cpp
+  ${PROJECT_SOURCE_DIR}/integrators/photon/photon_map.cpp)
+target_include_directories(test_photon PRIVATE ${PROJECT_SOURCE_DIR}/integrators/photon)
+target_link_libraries(test_photon PRIVATE TBB::tbb)

@@ -15,17 +15,6 @@ namespace radiant::cli {
 
 namespace {
 
-/// relMSE with the reference's own variance subtracted from each squared error, so that a
-/// noisy reference does not read as error of the render.
-double corrected_relmse(const Image &x, const Estimate &ref) {
-    double sum = 0;
-    for (size_t i = 0; i < ref.mean.data.size(); ++i) {
-        double r = ref.mean.data[i], d = double(x.data[i]) - r;
-        sum += (d * d - ref.variance_of_mean[i]) / ((r + 0.01) * (r + 0.01));
-    }
-    return sum / double(ref.mean.data.size());
-}
-
 int run_python(const std::string &args) {
     const char *py = std::getenv("RADIANT_PYTHON");
     std::string python =
@@ -70,7 +59,7 @@ int converge(const ConvergeArgs &args) {
             if (img.width != ref.mean.width || img.height != ref.mean.height)
                 throw Error(fmt::format("the render is {}x{} but the reference {}x{}", img.width,
                                         img.height, ref.mean.width, ref.mean.height));
-            double err = corrected_relmse(img, ref);
+            double err = relmse_corrected(img, ref);
             out << fmt::format("radiant,{},{},{:.4f},{:.6g}\n", name, spp, stats.seconds, err);
             std::printf("radiant %-10s %6u spp %8.3f s  relMSE %.4g\n", name.c_str(), spp,
                         stats.seconds, err);

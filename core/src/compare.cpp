@@ -86,6 +86,19 @@ double relmse(const Image &x, const Image &ref) {
     return sum / double(ref.data.size());
 }
 
+double relmse_corrected(const Image &x, const Estimate &ref) {
+    if (ref.variance_of_mean.empty()) fail("the reference has no variance");
+    if (x.data.size() != ref.mean.data.size())
+        fail("image sizes differ: {}x{} against a {}x{} reference", x.width, x.height,
+             ref.mean.width, ref.mean.height);
+    double sum = 0;
+    for (size_t i = 0; i < ref.mean.data.size(); ++i) {
+        double r = ref.mean.data[i], d = double(x.data[i]) - r;
+        sum += (d * d - ref.variance_of_mean[i]) / ((r + 0.01) * (r + 0.01));
+    }
+    return sum / double(ref.mean.data.size());
+}
+
 CompareResult compare(const Estimate &test, const Estimate &ref, const CompareOptions &opts) {
     const Image &x = test.mean, &r = ref.mean;
     if (x.width != r.width || x.height != r.height)

@@ -57,5 +57,10 @@ CompareResult compare(const Estimate &test, const Estimate &ref, const CompareOp
 
 /// relMSE = mean over pixels and channels of (x - r)^2 / (r + 0.01)^2.
 double relmse(const Image &x, const Image &ref);
+/// relMSE with the reference's own variance of the mean subtracted from each squared error,
+/// so that a noisy reference does not read as error of the render (it can be slightly
+/// negative for a render closer to the truth than the reference's noise). Throws when the
+/// reference has no variance or the sizes differ.
+double relmse_corrected(const Image &x, const Estimate &ref);
 
 } // namespace radiant

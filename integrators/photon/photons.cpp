@@ -1,0 +1,184 @@
+#include "photons.h"
+
+#include "radiant/emitter.h"
+#include "radiant/shape.h"
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include <cmath>
+
+namespace radiant::photon {
+
+namespace {
+
+/// Octahedral mapping of a unit vector to [-1, 1]^2 (Meyer et al. 2010).
+Point2f octahedral(Vector3f d) {
+    float l1 = std::abs(d.x) + std::abs(d.y) + std::abs(d.z);
+    float x = d.x / l1, y = d.y / l1;
+    if (d.z < 0) {
+        float ox = (1 - std::abs(y)) * std::copysign(1.f, x);
+        float oy = (1 - std::abs(x)) * std::copysign(1.f, y);
+        x = ox, y = oy;
+    }
+    return {x, y};
+}
+
+Vector3f from_octahedral(float x, float y) {
+    Vector3f d(x, y, 1 - std::abs(x) - std::abs(y));
+    if (d.z < 0) {
+        float ox = (1 - std::abs(y)) * std::copysign(1.f, x);
+        float oy = (1 - std::abs(x)) * std::copysign(1.f, y);
+        d.x = ox, d.y = oy;
+    }
+    return normalize(d);
+}
+
+uint32_t quantize(float v, uint32_t levels) {
+    float q = std::round((v * 0.5f + 0.5f) * float(levels));
+    return uint32_t(std::clamp(q, 0.f, float(levels)));
+}
+
+float dequantize(uint32_t q, uint32_t levels) {
+    return float(q) / float(levels) * 2 - 1;
+}
+
+/// Streams of photon random numbers sit at pixel rows no film has.
+constexpr uint32_t PhotonRow = 0xffff0000u;
+
+} // namespace
+
+uint32_t encode_direction(Vector3f d) {
+    Point2f o = octahedral(d);
+    return quantize(o.x, 65535) | quantize(o.y, 65535) << 16;
+}
+
+Vector3f decode_direction(uint32_t bits) {
+    return from_octahedral(dequantize(bits & 0xffff, 65535), dequantize(bits >> 16, 65535));
+}
+
+uint16_t encode_normal(Vector3f n) {
+    Point2f o = octahedral(n);
+    return uint16_t(quantize(o.x, 255) | quantize(o.y, 255) << 8);
+}
+
+Vector3f PhotonRecord::surface_normal() const {
+    return from_octahedral(dequantize(normal & 0xff, 255), dequantize(normal >> 8, 255));
+}
+
+EmitterTable::EmitterTable(const Scene &scene) {
+    std::vector<float> power;
+    for (const auto &e : scene.emitters()) {
+        m_emitters.push_back(e.get());
+        float p = e->power();
+        power.push_back(std::isfinite(p) && p > 0 ? p : 0.f);
+    }
+    m_distr = DiscreteDistribution(power);
+}
+
+std::pair<const Emitter *, float> EmitterTable::sample(float &u) const {
+    uint32_t i = m_distr.sample(u);
+    return {m_emitters[i], m_distr.pmf(i)};
+}
+
+bool has_delta_surfaces(const Scene &scene) {
+    for (const auto &shape : scene.shapes())
+        if (const BSDF *b = shape->bsdf(); b && (b->flags() & Delta)) return true;
+    return false;
+}
+
+Color photon_bsdf(const BSDF &bsdf, const SurfaceInteraction &si, Vector3f wp) {
+    float cos_geo = absdot(wp, si.n);
+    if (!(cos_geo > 1e-4f)) return {};
+    return bsdf.eval({}, si, si.to_local(wp)) / cos_geo;
+}
+
+void trace_photon(const Scene &scene, const EmitterTable &emitters, const TraceOptions &opts,
+                  Sampler &sampler, uint64_t index, std::vector<PhotonRecord> &out) {
+    // Photon indices beyond 2^32 continue in the sample-index dimension.
+    sampler.start(uint32_t(index), PhotonRow + opts.stream,
+                  opts.pass + uint32_t(index >> 32) * 0x10000u);
+    float u = sampler.next_1d();
+    auto [emitter, pick] = emitters.sample(u);
+    Point2f u1 = sampler.next_2d();
+    auto [ray, weight] = emitter->sample_ray(u1, sampler.next_2d());
+    if (weight.is_black() || !(pick > 0)) return;
+    Color power = weight / pick;
+    const BSDFContext ctx{TransportMode::Importance};
+    bool specular_chain = true;
+    for (uint32_t depth = 1;; ++depth) {
+        SurfaceInteraction si = scene.ray_intersect(ray);
+        if (!si.is_valid()) return;
+        const BSDF *bsdf = si.bsdf();
+        Vector3f wi = -ray.d;
+        if (bsdf->flags() & Smooth) {
+            bool caustic = specular_chain && depth > 1;
+            if (!opts.caustic_only || caustic) {
+                PhotonRecord r;
+                r.p = si.p, r.power = power, r.dir = encode_direction(wi);
+                r.normal = encode_normal(normal_towards(si, wi));
+                r.depth = uint8_t(std::min<uint32_t>(depth, 255));
+                r.flags = caustic ? 1 : 0;
+                out.push_back(r);
+            }
+            if (opts.caustic_only) return;
+        }
+        if (depth >= opts.max_depth) return;
+
+        float u1 = sampler.next_1d();
+        auto [bs, w] = bsdf->sample(ctx, si, u1, sampler.next_2d());
+        if (w.is_black() || !(bs.pdf > 0)) return;
+        bool delta = bs.sampled_flags & Delta;
+        if (opts.caustic_only && !delta) return;
+        specular_chain = specular_chain && delta;
+        // Shading normals make the adjoint BSDF differ from the radiance one by
+        // |wi.ng wo.ns| / |wi.ns wo.ng| (Veach 1997, 5.3); the BSDFs leave it to light tracing.
+        Vector3f wo = si.to_world(bs.wo);
+        float num = absdot(wi, si.n) * std::abs(bs.wo.z),
+              den = absdot(wo, si.n) * std::abs(si.wi.z);
+        if (!(den > 0)) return;
+        w *= num / den;
+        if (depth >= opts.rr_depth) {
+            // Survive with the probability the BSDF keeps: photons keep roughly equal power.
+            float q = std::min(w.max_value(), 0.95f);
+            if (sampler.next_1d() >= q) return;
+            w = w / q;
+        }
+        power *= w;
+        ray = si.spawn_ray(wo);
+    }
+}
+
+PhotonBatch trace_photons(const Scene &scene, const EmitterTable &emitters,
+                          const TraceOptions &opts, uint64_t first, uint64_t count) {
+    PhotonBatch batch;
+    batch.offsets.assign(count + 1, 0);
+    if (emitters.empty() || count == 0) return batch;
+    // Fixed chunks, concatenated in order: the result does not depend on the threads.
+    constexpr uint64_t Chunk = 4096;
+    const uint64_t chunks = (count + Chunk - 1) / Chunk;
+    std::vector<std::vector<PhotonRecord>> parts(chunks);
+    const Sampler &proto = scene.sensor().sampler();
+    tbb::parallel_for(tbb::blocked_range<uint64_t>(0, chunks, 1), [&](const auto &range) {
+        auto sampler = proto.clone();
+        for (uint64_t c = range.begin(); c != range.end(); ++c) {
+            uint64_t lo = c * Chunk, hi = std::min(count, lo + Chunk);
+            for (uint64_t j = lo; j < hi; ++j) {
+                trace_photon(scene, emitters, opts, *sampler, first + j, parts[c]);
+                batch.offsets[j + 1] = parts[c].size();
+            }
+        }
+    });
+    // offsets hold each chunk's local counts so far; make them global.
+    uint64_t base = 0;
+    for (uint64_t c = 0; c < chunks; ++c) {
+        uint64_t lo = c * Chunk, hi = std::min(count, lo + Chunk);
+        for (uint64_t j = lo; j < hi; ++j) batch.offsets[j + 1] += base;
+        base += parts[c].size();
+    }
+    batch.records.reserve(base);
+    for (auto &part : parts) batch.records.insert(batch.records.end(), part.begin(), part.end());
+    return batch;
+}
+
+} // namespace radiant::photon

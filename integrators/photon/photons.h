@@ -1,0 +1,96 @@
+// What both photon integrators share: the 32-byte photon record, a power-proportional
+// emitter table, and deterministic, parallel photon tracing from the emitters.
+#pragma once
+
+#include "radiant/bsdf.h"
+#include "radiant/discrete.h"
+#include "radiant/sampler.h"
+#include "radiant/scene.h"
+
+#include <cstdint>
+#include <vector>
+
+namespace radiant::photon {
+
+/// Unit vector in 2 x 16 bits (octahedral mapping): error below 1e-4 rad.
+uint32_t encode_direction(Vector3f d);
+Vector3f decode_direction(uint32_t bits);
+
+/// A photon stored at a surface with a smooth (non-delta) BSDF lobe.
+struct PhotonRecord {
+    Point3f p;
+    /// Flux carried (for one emitted photon; estimates divide by the photons emitted).
+    Color power;
+    /// Towards where the photon came from, octahedral.
+    uint32_t dir;
+    /// Geometric normal turned towards the side the photon arrived on, octahedral 2 x 8 bits:
+    /// only compared with a threshold, to keep photons off the other side of thin walls.
+    uint16_t normal;
+    /// Path segments from the light to here (1: direct light).
+    uint8_t depth;
+    /// Bit 0: every earlier bounce was on a delta lobe and there was at least one (L S+ D).
+    uint8_t flags;
+
+    Vector3f direction() const { return decode_direction(dir); }
+    Vector3f surface_normal() const;
+    bool caustic() const { return flags & 1; }
+};
+static_assert(sizeof(PhotonRecord) == 32, "the issue caps a photon at 32 bytes");
+
+uint16_t encode_normal(Vector3f n);
+
+/// Emitters picked in proportion to power(), as photon emission needs (the scene's own table
+/// mixes in a uniform share for next-event estimation).
+class EmitterTable {
+public:
+    explicit EmitterTable(const Scene &scene);
+    bool empty() const { return m_distr.empty(); }
+    /// Picks an emitter for `u` (rescaled for reuse) with its probability.
+    std::pair<const Emitter *, float> sample(float &u) const;
+
+private:
+    std::vector<const Emitter *> m_emitters;
+    DiscreteDistribution m_distr;
+};
+
+struct TraceOptions {
+    /// Photons are stored at depth <= max_depth (segments from the light).
+    uint32_t max_depth = 0xffffffffu;
+    /// Russian roulette on the BSDF's albedo from this many segments on.
+    uint32_t rr_depth = 5;
+    /// Only paths L S+ D: store at the first smooth surface after delta bounces, then stop.
+    bool caustic_only = false;
+    /// Which random stream (distinct per map, and from the camera's pixel samples).
+    uint32_t stream = 0;
+    /// Pass index: photon i of pass p draws its numbers from (seed, stream, p, i) only.
+    uint32_t pass = 0;
+};
+
+/// Photons [first, first + count) traced in parallel; their records in photon order.
+struct PhotonBatch {
+    std::vector<PhotonRecord> records;
+    /// records of photon first + j start at offsets[j]; offsets.size() == count + 1.
+    std::vector<uint64_t> offsets;
+};
+
+PhotonBatch trace_photons(const Scene &scene, const EmitterTable &emitters,
+                          const TraceOptions &opts, uint64_t first, uint64_t count);
+
+/// Traces photon `index` with `sampler` and appends its records to `out`.
+void trace_photon(const Scene &scene, const EmitterTable &emitters, const TraceOptions &opts,
+                  Sampler &sampler, uint64_t index, std::vector<PhotonRecord> &out);
+
+/// Whether any shape has a BSDF with a delta lobe (otherwise a caustic map stays empty).
+bool has_delta_surfaces(const Scene &scene);
+
+/// f at `si` for light arriving from world direction `wp` (towards the light), in the
+/// estimate of reflected radiance from photon flux per area: the BSDF's f*|cos_shading|
+/// over the geometric cosine (flux per area is the geometric projection). Zero at grazing.
+Color photon_bsdf(const BSDF &bsdf, const SurfaceInteraction &si, Vector3f wp);
+
+/// The geometric normal at `si` turned towards world direction `w`.
+inline Vector3f normal_towards(const SurfaceInteraction &si, Vector3f w) {
+    return dot(si.n, w) < 0 ? -si.n : si.n;
+}
+
+} // namespace radiant::photon

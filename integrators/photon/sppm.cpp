@@ -1,0 +1,365 @@
+// Stochastic progressive photon mapping (Hachisuka and Jensen 2009; parameters after Mitsuba
+// 0.6's `sppm`). Each pass traces one camera path per pixel to its first smooth surface (a
+// visible point), shoots photon_count photons, finds the visible points around each photon
+// through a hash grid, and shrinks each pixel's radius while keeping its flux consistent:
+// N' = N + alpha M, R'^2 = R^2 N' / (N + M), tau' = (tau + Phi) R'^2 / R^2. The estimate
+// tau / (pi R^2 photons emitted) converges to the path-traced answer as passes grow.
+#include "kernels.h"
+#include "photons.h"
+
+#include "radiant/integrator.h"
+#include "radiant/logging.h"
+#include "radiant/plugin.h"
+#include "radiant/scene.h"
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+namespace radiant {
+
+using namespace photon;
+
+class SPPMIntegrator final : public Integrator {
+public:
+    explicit SPPMIntegrator(const Properties &props) {
+        int64_t photons = props.get_int("photon_count", 250000);
+        m_initial_radius = props.get_float("initial_radius", 0);
+        m_alpha = props.get_float("alpha", 0.7f);
+        int64_t passes = props.get_int("passes", 0);
+        int64_t max_depth = props.get_int("max_depth", -1);
+        int64_t rr_depth = props.get_int("rr_depth", 5);
+        m_hide_emitters = props.get_bool("hide_emitters", false);
+        if (photons < 1) throw props.error("photon_count", "photon_count must be at least 1");
+        if (!(m_initial_radius >= 0) || !std::isfinite(m_initial_radius))
+            throw props.error("initial_radius", "initial_radius must be finite and >= 0");
+        if (!(m_alpha > 0 && m_alpha <= 1)) throw props.error("alpha", "alpha must be in (0, 1]");
+        if (passes < 0) throw props.error("passes", "passes must be >= 0 (0: the sample count)");
+        if (max_depth < -1) throw props.error("max_depth", "max_depth must be -1 or at least 0");
+        if (rr_depth <= 0) throw props.error("rr_depth", "rr_depth must be positive");
+        m_photons = uint64_t(photons);
+        m_passes = uint32_t(passes);
+        // Segments from the camera to the light, as in `path`.
+        m_max_depth = max_depth < 0 ? std::numeric_limits<uint32_t>::max() : uint32_t(max_depth);
+        m_rr_depth = uint32_t(rr_depth);
+    }
+
+    RenderStats render(const Scene &scene, const RenderOptions &opts) override {
+        auto start = Clock::now();
+        const Sensor &sensor = scene.sensor();
+        Film &film = sensor.film();
+        film.prepare(false);
+        const int w = film.width(), h = film.height();
+        const size_t n = size_t(w) * h;
+        // passes = 0 follows the sampler: one camera sample per pixel and pass, so
+        // `--spp` and `radiant converge` scale SPPM like the other integrators.
+        const uint32_t passes = m_passes ? m_passes : sensor.sampler().sample_count();
+        const float scene_radius = scene.bounding_sphere().radius;
+        float r0 = m_initial_radius > 0 ? m_initial_radius
+                                        : std::min(scene_radius / w, scene_radius / h) * 5;
+        // Below this radius float positions no longer resolve distances; radii stop there
+        // instead of underflowing to 0 (which would make tau / R^2 a 0 / 0).
+        const double min_r2 = min_radius2(scene);
+        if (double(r0) * r0 < min_r2) {
+            warn("sppm: initial_radius {} is below the smallest usable radius; using {}", r0,
+                 std::sqrt(min_r2));
+            r0 = float(std::sqrt(min_r2));
+        }
+        m_pixels.assign(n, Pixel{double(r0) * r0});
+        EmitterTable emitters(scene);
+        Times t;
+
+        RenderStats stats;
+        uint32_t done = 0;
+        tbb::task_arena arena(opts.threads > 0 ? opts.threads : tbb::task_arena::automatic);
+        arena.execute([&] {
+            for (uint32_t pass = 0; pass < passes; ++pass) {
+                if (opts.cancel && opts.cancel->load()) {
+                    stats.cancelled = true;
+                    break;
+                }
+                run_pass(scene, emitters, pass, t);
+                ++done;
+                if (opts.progress) opts.progress(double(done) / passes);
+            }
+        });
+
+        auto block = film.create_block(0, 0, w, h);
+        const double emitted = double(m_photons) * done;
+        for (size_t i = 0; i < n; ++i) {
+            const Pixel &px = m_pixels[i];
+            Color L;
+            if (done > 0) {
+                double k = uniform_kernel(0, float(px.r2)) / emitted;
+                for (int c = 0; c < 3; ++c) L[c] = float(px.le[c] / done + px.tau[c] * k);
+            }
+            if (!L.is_finite()) {
+                ++stats.invalid_samples;
+                continue;
+            }
+            block->put({float(i % w) + 0.5f, float(i / w) + 0.5f}, L);
+        }
+        film.put_block(*block);
+        info("sppm: {} passes of {} photons; {:.0f} photons stored per pass, {} bytes per "
+             "photon; camera {:.2f} s, photons {:.2f} s, grid {:.2f} s, gather {:.2f} s",
+             done, m_photons, done ? double(t.stored) / done : 0.0, sizeof(PhotonRecord), t.camera,
+             t.photons, t.grid, t.gather);
+        stats.spp = done;
+        stats.samples = uint64_t(done) * n;
+        stats.seconds = seconds_since(start);
+        return stats;
+    }
+
+private:
+    using Clock = std::chrono::steady_clock;
+    static double seconds_since(Clock::time_point t) {
+        return std::chrono::duration<double>(Clock::now() - t).count();
+    }
+
+    /// What a pixel keeps across passes.
+    struct Pixel {
+        double r2 = 0;
+        double n = 0;
+        double tau[3] = {0, 0, 0};
+        /// Emission seen along the camera paths, summed over passes.
+        double le[3] = {0, 0, 0};
+    };
+
+    /// This pass's camera path end: the first smooth surface, with the path's throughput.
+    struct VisiblePoint {
+        SurfaceInteraction si;
+        Color beta;
+        /// Geometric normal on the camera's side.
+        Vector3f n;
+        uint32_t depth = 0;
+        bool valid = false;
+    };
+
+    struct Times {
+        double camera = 0, photons = 0, grid = 0, gather = 0;
+        uint64_t stored = 0;
+    };
+
+    void run_pass(const Scene &scene, const EmitterTable &emitters, uint32_t pass, Times &t) {
+        const Sensor &sensor = scene.sensor();
+        const int w = sensor.film().width(), h = sensor.film().height();
+        const size_t n = size_t(w) * h;
+
+        auto t0 = Clock::now();
+        std::vector<VisiblePoint> vps(n);
+        std::vector<Color> le(n);
+        tbb::parallel_for(tbb::blocked_range<int>(0, h), [&](const tbb::blocked_range<int> &rows) {
+            auto sampler = sensor.sampler().clone();
+            for (int y = rows.begin(); y != rows.end(); ++y)
+                for (int x = 0; x < w; ++x) {
+                    size_t i = size_t(y) * w + x;
+                    sampler->start(uint32_t(x), uint32_t(y), pass);
+                    Point2f pos = Point2f(float(x), float(y)) + sampler->next_2d();
+                    Point2f aperture = sampler->next_2d();
+                    auto [ray, weight] =
+                        sensor.sample_ray({pos.x / float(w), pos.y / float(h)}, aperture);
+                    vps[i] = camera_path(scene, *sampler, ray, weight, le[i]);
+                }
+        });
+        for (size_t i = 0; i < n; ++i)
+            if (le[i].is_finite())
+                for (int c = 0; c < 3; ++c) m_pixels[i].le[c] += le[i][c];
+
+        auto t1 = Clock::now();
+        TraceOptions topts;
+        // A visible point is at least one segment from the camera.
+        topts.max_depth =
+            m_max_depth == std::numeric_limits<uint32_t>::max() ? m_max_depth : m_max_depth - 1;
+        topts.rr_depth = m_rr_depth, topts.stream = 2, topts.pass = pass;
+        PhotonBatch photons =
+            m_max_depth >= 2 ? trace_photons(scene, emitters, topts, 0, m_photons) : PhotonBatch{};
+        t.stored += photons.records.size();
+
+        auto t2 = Clock::now();
+        Grid grid = build_grid(vps);
+
+        auto t3 = Clock::now();
+        constexpr size_t Chunk = 4096;
+        const size_t count = photons.records.size(), chunks = (count + Chunk - 1) / Chunk;
+        std::vector<std::vector<std::pair<uint32_t, Color>>> hits(chunks);
+        tbb::parallel_for(size_t(0), chunks, [&](size_t c) {
+            for (size_t j = c * Chunk; j < std::min(count, (c + 1) * Chunk); ++j)
+                gather(grid, vps, photons.records[j], hits[c]);
+        });
+        // Summed in photon order on one thread: no sum depends on scheduling.
+        std::vector<uint32_t> found(n, 0);
+        std::vector<Color> phi(n);
+        for (const auto &part : hits)
+            for (const auto &[i, c] : part) ++found[i], phi[i] += c;
+        for (size_t i = 0; i < n; ++i) update(m_pixels[i], found[i], phi[i], scene);
+        auto t4 = Clock::now();
+        t.camera += seconds(t0, t1), t.photons += seconds(t1, t2), t.grid += seconds(t2, t3),
+            t.gather += seconds(t3, t4);
+    }
+
+    static double seconds(Clock::time_point a, Clock::time_point b) {
+        return std::chrono::duration<double>(b - a).count();
+    }
+
+    /// Follows a camera ray through delta lobes to its visible point, adding the emission
+    /// it sees on the way to `le`.
+    VisiblePoint camera_path(const Scene &scene, Sampler &sampler, Ray ray, Color beta,
+                             Color &le) const {
+        VisiblePoint vp;
+        bool camera_ray = true;
+        float eta = 1;
+        for (uint32_t depth = 1; depth <= m_max_depth; ++depth) {
+            SurfaceInteraction si = scene.ray_intersect(ray);
+            if (!si.is_valid()) {
+                if (!(m_hide_emitters && camera_ray)) le += beta * scene.eval_environment(ray);
+                break;
+            }
+            if (const Emitter *em = si.emitter()) le += beta * em->eval(si);
+            // Photons add at least one segment.
+            if (depth + 1 > m_max_depth) break;
+            const BSDF *bsdf = si.bsdf();
+            bool smooth = bsdf->flags() & Smooth, delta = bsdf->flags() & Delta;
+            if (smooth && delta) {
+                // Half the paths end here for the smooth lobes, half go on for the delta
+                // lobes (a sampled smooth lobe ends them: it is counted by the first half).
+                if (sampler.next_1d() < 0.5f) return make_vp(si, beta * 2, depth);
+                beta *= 2;
+            } else if (smooth) {
+                return make_vp(si, beta, depth);
+            }
+            float u1 = sampler.next_1d();
+            auto [bs, w] = bsdf->sample({}, si, u1, sampler.next_2d());
+            if (w.is_black() || !(bs.sampled_flags & Delta)) break;
+            beta *= w;
+            eta *= bs.eta;
+            camera_ray = camera_ray && (bs.sampled_flags & Null);
+            ray = si.spawn_ray(si.to_world(bs.wo));
+            if (depth >= m_rr_depth) {
+                float q = std::min(beta.max_value() * eta * eta, 0.95f);
+                if (sampler.next_1d() >= q) break;
+                beta = beta / q;
+            }
+        }
+        return vp;
+    }
+
+    static VisiblePoint make_vp(const SurfaceInteraction &si, Color beta, uint32_t depth) {
+        VisiblePoint vp;
+        vp.si = si, vp.beta = beta, vp.depth = depth, vp.valid = true;
+        vp.n = normal_towards(si, si.to_world(si.wi));
+        return vp;
+    }
+
+    /// Visible points hashed by the grid cells their spheres overlap (cell = largest
+    /// diameter), in a compressed table built in pixel order.
+    struct Grid {
+        BoundingBox box;
+        float cell = 0;
+        int res[3] = {0, 0, 0};
+        std::vector<uint32_t> start, items;
+        size_t hash(int x, int y, int z) const {
+            uint64_t h =
+                (uint64_t(x) * 73856093u) ^ (uint64_t(y) * 19349663u) ^ (uint64_t(z) * 83492791u);
+            return size_t(h % (start.size() - 1));
+        }
+        void clamped_cell(Point3f p, int c[3]) const {
+            for (int a = 0; a < 3; ++a)
+                c[a] = std::clamp(int(std::floor((p[a] - box.lo[a]) / cell)), 0, res[a] - 1);
+        }
+        bool cell_of(Point3f p, int c[3]) const {
+            for (int a = 0; a < 3; ++a) {
+                float f = (p[a] - box.lo[a]) / cell;
+                if (!(f >= 0) || f >= float(res[a])) return false;
+                c[a] = std::min(int(f), res[a] - 1);
+            }
+            return true;
+        }
+    };
+
+    Grid build_grid(const std::vector<VisiblePoint> &vps) const {
+        Grid g;
+        double max_r2 = 0;
+        for (size_t i = 0; i < vps.size(); ++i)
+            if (vps[i].valid) g.box.expand(vps[i].si.p), max_r2 = std::max(max_r2, m_pixels[i].r2);
+        if (!g.box.valid()) return g;
+        float r = float(std::sqrt(max_r2));
+        g.box.lo = g.box.lo - Vector3f(r), g.box.hi = g.box.hi + Vector3f(r);
+        g.cell = 2 * r;
+        for (int a = 0; a < 3; ++a)
+            g.res[a] = std::clamp(int(std::ceil((g.box.hi[a] - g.box.lo[a]) / g.cell)), 1, 1 << 20);
+        g.start.assign(vps.size() + 1, 0);
+        std::vector<uint32_t> last(vps.size(), UINT32_MAX);
+        // Two sweeps (count, then fill) over each point's cells; a point lands in a bucket
+        // once even when several of its cells share the bucket.
+        auto sweep = [&](auto &&visit) {
+            std::fill(last.begin(), last.end(), UINT32_MAX);
+            for (size_t i = 0; i < vps.size(); ++i) {
+                if (!vps[i].valid) continue;
+                float ri = float(std::sqrt(m_pixels[i].r2));
+                int lo[3], hi[3];
+                g.clamped_cell(vps[i].si.p - Vector3f(ri), lo);
+                g.clamped_cell(vps[i].si.p + Vector3f(ri), hi);
+                for (int z = lo[2]; z <= hi[2]; ++z)
+                    for (int y = lo[1]; y <= hi[1]; ++y)
+                        for (int x = lo[0]; x <= hi[0]; ++x) {
+                            size_t b = g.hash(x, y, z);
+                            if (last[b] == i) continue;
+                            last[b] = uint32_t(i);
+                            visit(b, uint32_t(i));
+                        }
+            }
+        };
+        sweep([&](size_t b, uint32_t) { ++g.start[b + 1]; });
+        for (size_t b = 1; b < g.start.size(); ++b) g.start[b] += g.start[b - 1];
+        g.items.resize(g.start.back());
+        std::vector<uint32_t> fill(g.start.begin(), g.start.end() - 1);
+        sweep([&](size_t b, uint32_t i) { g.items[fill[b]++] = i; });
+        return g;
+    }
+
+    /// The visible points within their radius of photon `ph`, with ph's contribution to each.
+    void gather(const Grid &g, const std::vector<VisiblePoint> &vps, const PhotonRecord &ph,
+                std::vector<std::pair<uint32_t, Color>> &out) const {
+        int c[3];
+        if (g.items.empty() || !g.cell_of(ph.p, c)) return;
+        size_t b = g.hash(c[0], c[1], c[2]);
+        Vector3f pn = ph.surface_normal(), wp = ph.direction();
+        for (uint32_t k = g.start[b]; k < g.start[b + 1]; ++k) {
+            uint32_t i = g.items[k];
+            const VisiblePoint &vp = vps[i];
+            if (squared_norm(ph.p - vp.si.p) >= float(m_pixels[i].r2)) continue;
+            if (vp.depth + ph.depth > m_max_depth || dot(pn, vp.n) < 0.5f) continue;
+            Color f = photon_bsdf(*vp.si.bsdf(), vp.si, wp);
+            if (!f.is_black()) out.emplace_back(i, vp.beta * f * ph.power);
+        }
+    }
+
+    /// The progressive radius and flux update of one pixel after a pass.
+    void update(Pixel &px, uint32_t found, Color phi, const Scene &scene) const {
+        if (found == 0) return;
+        double n_new = px.n + m_alpha * found;
+        double r2 = std::max(px.r2 * n_new / (px.n + found), min_radius2(scene));
+        double ratio = r2 / px.r2;
+        for (int c = 0; c < 3; ++c) px.tau[c] = (px.tau[c] + phi[c]) * ratio;
+        px.n = n_new, px.r2 = r2;
+    }
+
+    static double min_radius2(const Scene &scene) {
+        double r = scene.bounding_sphere().radius * 1e-6;
+        return r * r;
+    }
+
+    uint64_t m_photons;
+    float m_initial_radius, m_alpha;
+    uint32_t m_passes, m_max_depth, m_rr_depth;
+    bool m_hide_emitters;
+    std::vector<Pixel> m_pixels;
+};
+
+} // namespace radiant
+
+RADIANT_EXPORT_PLUGIN(radiant::SPPMIntegrator, "Stochastic progressive photon mapping")
