@@ -197,15 +197,37 @@ const std::string Jensen = R"(<integrator type="photonmapper">
 
 } // namespace
 
-// Only delta lights: a point light over a diffuse square, where L = rho/pi I / d^2 at the
-// centre. SPPM gets all of it from photons (no emitter sampling), so this checks the photon
-// power of a point light and the density estimate's normalisation.
-TEST(SPPM, PointLightOnADiffuseSquare) {
-    const double expected = 0.6 / Pi * 4 / 4.0;
-    Image img = test::render_string(test::scene_xml(LitSquare, 32, 32, sppm(50000)));
-    EXPECT_NEAR(centre(img), expected, 0.02 * expected);
-    Image pm = test::render_string(test::scene_xml(LitSquare, 32, 4, Jensen));
-    EXPECT_NEAR(centre(pm), expected, 0.01 * expected);
+// Only delta lights: a point, a spot and a directional light over a diffuse square, where
+// L = rho/pi E at the centre in closed form. SPPM gets all of it from photons (no emitter
+// sampling), so this checks each light's photon power and direction, and the density
+// estimate's normalisation; Jensen's method gets it by emitter sampling.
+TEST(PhotonIntegrators, DeltaLightsOnADiffuseSquare) {
+    const std::string square =
+        R"(<shape type="rectangle"><bsdf type="diffuse"><rgb name="reflectance" value="0.6"/></bsdf></shape>)";
+    struct Case {
+        const char *name, *light;
+        double irradiance;
+    };
+    for (const Case &c : {
+             Case{"point", R"(<emitter type="point"><point name="position" value="0, 0, 2"/>
+                  <rgb name="intensity" value="4"/></emitter>)",
+                  1},
+             Case{"spot", R"(<emitter type="spot"><rgb name="intensity" value="4"/>
+                  <transform name="to_world"><lookat origin="0, 0, 2" target="0, 0, 0"/></transform>
+                  </emitter>)",
+                  1},
+             Case{"directional", R"(<emitter type="directional"><vector name="direction" value="0, 0, -1"/>
+                  <rgb name="irradiance" value="2"/></emitter>)",
+                  2},
+         }) {
+        SCOPED_TRACE(c.name);
+        const double expected = 0.6 / Pi * c.irradiance;
+        std::string body = square + c.light;
+        Image img = test::render_string(test::scene_xml(body, 32, 32, sppm(50000)));
+        EXPECT_NEAR(centre(img), expected, 0.02 * expected);
+        Image pm = test::render_string(test::scene_xml(body, 32, 4, Jensen));
+        EXPECT_NEAR(centre(pm), expected, 0.01 * expected);
+    }
 }
 
 // Photons arriving on back faces: a light under a one-sided and under a two-sided diffuse

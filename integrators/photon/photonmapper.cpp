@@ -183,22 +183,26 @@ private:
     /// Radiance towards a final-gather ray from the global map at its first smooth hit
     /// (through delta lobes); `depth` counts the segments up to that hit.
     Color gather(const Scene &scene, Sampler &sampler, Ray ray, uint32_t depth) const {
-        Color beta(1.f);
+        Color L, beta(1.f);
         for (; depth < m_max_depth; ++depth) {
             SurfaceInteraction si = scene.ray_intersect(ray);
-            if (!si.is_valid()) return {};
+            if (!si.is_valid()) break;
             const BSDF *bsdf = si.bsdf();
-            Color L;
             if (bsdf->flags() & Smooth)
-                L = beta * estimate(*m_global, si, m_global_r2, m_max_depth - depth, false);
-            if (!(bsdf->flags() & Delta)) return L;
+                L += beta * estimate(*m_global, si, m_global_r2, m_max_depth - depth, false);
+            if (!(bsdf->flags() & Delta)) break;
             float u1 = sampler.next_1d();
             auto [bs, w] = bsdf->sample({}, si, u1, sampler.next_2d());
-            if (w.is_black() || !(bs.sampled_flags & Delta)) return L;
-            Color rest = gather(scene, sampler, si.spawn_ray(si.to_world(bs.wo)), depth + 1);
-            return L + beta * w * rest;
+            if (w.is_black() || !(bs.sampled_flags & Delta)) break;
+            beta *= w;
+            ray = si.spawn_ray(si.to_world(bs.wo));
+            if (depth >= m_rr_depth) {
+                float q = std::min(beta.max_value(), 0.95f);
+                if (sampler.next_1d() >= q) break;
+                beta = beta / q;
+            }
         }
-        return {};
+        return L;
     }
 
     /// Reflected radiance at `si` from the photons of `map` with at most `max_photon_depth`

@@ -121,7 +121,8 @@ void trace_photon(const Scene &scene, const EmitterTable &emitters, const TraceO
                 r.flags = caustic ? 1 : 0;
                 out.push_back(r);
             }
-            if (opts.caustic_only) return;
+            // A caustic path goes on only through a delta lobe (a plastic's coat).
+            if (opts.caustic_only && !(bsdf->flags() & Delta)) return;
         }
         if (depth >= opts.max_depth) return;
 
