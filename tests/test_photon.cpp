@@ -216,7 +216,8 @@ TEST(PhotonIntegrators, DeltaLightsOnADiffuseSquare) {
                   <transform name="to_world"><lookat origin="0, 0, 2" target="0, 0, 0"/></transform>
                   </emitter>)",
                   1},
-             Case{"directional", R"(<emitter type="directional"><vector name="direction" value="0, 0, -1"/>
+             Case{"directional",
+                  R"(<emitter type="directional"><vector name="direction" value="0, 0, -1"/>
                   <rgb name="irradiance" value="2"/></emitter>)",
                   2},
          }) {

@@ -112,15 +112,17 @@ private:
     static float sqr(float v) { return v * v; }
 
     /// Shoots photons until `target` are stored (all of the last photon's records kept, so
-    /// the emitted count is exact), or 1000 photons per photon wanted have been shot.
+    /// the emitted count is exact). Gives up, keeping what it has, once a million photons
+    /// have been shot and fewer than one in 256 was stored (pbrt: 1024): a scene whose
+    /// light mostly escapes, or whose delta surfaces photons rarely reach, must not stall.
     std::unique_ptr<PhotonMap> fill(const Scene &scene, const EmitterTable &emitters,
                                     const TraceOptions &opts, uint64_t target,
                                     const char *name) const {
         auto start = std::chrono::steady_clock::now();
         std::vector<PhotonRecord> records;
-        uint64_t emitted = 0, batch = std::max<uint64_t>(target, 4096);
-        const uint64_t cap = target * 1000;
-        while (target > 0 && records.size() < target && emitted < cap && !emitters.empty()) {
+        uint64_t emitted = 0, batch = std::clamp<uint64_t>(target, 4096, 1 << 20);
+        auto hopeless = [&] { return emitted >= (1u << 20) && records.size() * 256 < emitted; };
+        while (target > 0 && records.size() < target && !hopeless() && !emitters.empty()) {
             PhotonBatch b = trace_photons(scene, emitters, opts, emitted, batch);
             uint64_t need = target - records.size(), j = 0;
             while (j < batch && b.offsets[j + 1] < need) ++j;
@@ -128,12 +130,13 @@ private:
             records.insert(records.end(), b.records.begin(),
                            b.records.begin() + int64_t(b.offsets[used]));
             emitted += used;
-            // The next batch sized from the storage rate so far (4x more when nothing stuck).
+            // The next batch sized from the storage rate so far, growing at most 4x a step so
+            // that a hopeless map is noticed early.
             double rate = double(records.size()) / double(emitted);
             double want =
                 rate > 0 ? double(target - std::min<uint64_t>(target, records.size())) / rate * 1.1
                          : double(batch) * 4;
-            batch = uint64_t(std::clamp(want, 4096.0, double(cap)));
+            batch = uint64_t(std::clamp(want, 4096.0, 4.0 * double(emitted)));
         }
         if (target > 0 && records.size() < target)
             warn("photonmapper: the {} map got only {} of {} photons from {} emitted", name,
