@@ -145,7 +145,8 @@ end_header
         ASSERT_TRUE(m) << file;
         EXPECT_EQ(m->triangle_count(), 1u) << file;
         EXPECT_NEAR(m->surface_area(), 0.5, 1e-6) << file;
-        EXPECT_FALSE(m->has_normals()) << file;
+        // No normals in the file: Mitsuba's generated vertex normals (tests/test_compat_shapes).
+        EXPECT_TRUE(m->has_normals()) << file;
         EXPECT_EQ(m->has_uvs(), std::string(type) == "obj") << file;
     }
     try {

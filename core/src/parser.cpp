@@ -251,9 +251,12 @@ private:
                 throw Error("more than one <sensor> is not supported yet", f.loc(n));
             m_scene.sensor = std::static_pointer_cast<Sensor>(obj);
             break;
-        case PluginKind::Shape:
-            m_scene.shapes.push_back(std::static_pointer_cast<Shape>(obj));
+        case PluginKind::Shape: {
+            auto shape = std::static_pointer_cast<Shape>(obj);
+            // A shapegroup only shows through instances that <ref> it.
+            if (!shape->group_shapes()) m_scene.shapes.push_back(shape);
             break;
+        }
         case PluginKind::Emitter: {
             auto em = std::static_pointer_cast<Emitter>(obj);
             if (em->flags() & EmitterSurface)

@@ -3,21 +3,11 @@
 
 #include <embree3/rtcore.h>
 
+#include <atomic>
 #include <cstring>
 #include <unordered_map>
 
 namespace radiant {
-
-struct Scene::Embree {
-    RTCDevice device = nullptr;
-    RTCScene scene = nullptr;
-    std::vector<const Shape *> by_geom_id;
-    std::unordered_map<const Emitter *, float> emitter_pmf;
-    ~Embree() {
-        if (scene) rtcReleaseScene(scene);
-        if (device) rtcReleaseDevice(device);
-    }
-};
 
 namespace {
 
@@ -53,48 +43,135 @@ void user_occluded(const RTCOccludedFunctionNArguments *args) {
 
 } // namespace
 
+/// An Embree BVH of shapes (the scene, or one shapegroup) and, for each Embree geometry id, the
+/// shape it came from.
+struct GeometrySet {
+    RTCScene scene = nullptr;
+    std::vector<const Shape *> by_geom_id;
+};
+
+struct Scene::Embree {
+    RTCDevice device = nullptr;
+    GeometrySet top;
+    /// One BVH per shapegroup, shared by its instances.
+    std::unordered_map<const Shape *, GeometrySet> groups;
+    std::unordered_map<const Emitter *, float> emitter_pmf;
+    /// Bytes Embree holds now (its memory monitor), for the instancing memory check.
+    std::atomic<int64_t> bytes{0};
+    ~Embree() {
+        if (top.scene) rtcReleaseScene(top.scene);
+        for (auto &[shape, g] : groups) rtcReleaseScene(g.scene);
+        if (device) rtcReleaseDevice(device);
+    }
+    void attach(GeometrySet &set, const Shape &shape);
+    const GeometrySet &group(const Shape &group);
+};
+
+namespace {
+
+bool count_bytes(void *ptr, ssize_t bytes, bool) {
+    static_cast<std::atomic<int64_t> *>(ptr)->fetch_add(bytes);
+    return true;
+}
+
+/// A hit on a shape in a group's space, moved to world space by an instance's transform. The
+/// position error follows pbrt-v4's bound for transformed points.
+SurfaceInteraction instance_to_world(SurfaceInteraction si, const Transform &to_world,
+                                     Vector3f world_dir) {
+    const Matrix4 &m = to_world.matrix();
+    Vector3f err;
+    for (int r = 0; r < 3; ++r) {
+        double e = 0, mag = std::abs(m.m[r][3]);
+        for (int c = 0; c < 3; ++c) {
+            e += std::abs(m.m[r][c]) * si.p_error[c];
+            mag += std::abs(m.m[r][c] * si.p[c]);
+        }
+        err[r] = float((1 + gamma_bound(3)) * e + gamma_bound(3) * mag);
+    }
+    si.p = to_world.apply_point(si.p);
+    si.p_error = err;
+    si.n = normalize(to_world.apply_normal(si.n));
+    si.dp_du = to_world.apply_vector(si.dp_du);
+    si.dp_dv = to_world.apply_vector(si.dp_dv);
+    si.sh_frame = Frame::from_tangent(normalize(to_world.apply_normal(si.sh_frame.n)), si.dp_du);
+    si.wi = si.to_local(-world_dir);
+    return si;
+}
+
+RTCScene new_scene(RTCDevice device) {
+    RTCScene scene = rtcNewScene(device);
+    rtcSetSceneFlags(scene, RTC_SCENE_FLAG_ROBUST);
+    rtcSetSceneBuildQuality(scene, RTC_BUILD_QUALITY_HIGH);
+    return scene;
+}
+
+} // namespace
+
+void Scene::Embree::attach(GeometrySet &set, const Shape &shape) {
+    RTCGeometry geom;
+    if (const Mesh *mesh = shape.as_mesh()) {
+        if (mesh->triangle_count() == 0) {
+            set.by_geom_id.push_back(&shape);
+            return;
+        }
+        geom = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
+        // Copies: Embree reads vertices with 16-byte loads past the last element.
+        auto *v = static_cast<float *>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0,
+                                                               RTC_FORMAT_FLOAT3, sizeof(Point3f),
+                                                               mesh->positions().size()));
+        std::memcpy(v, mesh->positions().data(), mesh->positions().size() * sizeof(Point3f));
+        auto *i = static_cast<uint32_t *>(
+            rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+                                    3 * sizeof(uint32_t), mesh->triangle_count()));
+        std::memcpy(i, mesh->indices().data(), mesh->indices().size() * sizeof(uint32_t));
+    } else if (const Shape *g = shape.instanced_group()) {
+        geom = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_INSTANCE);
+        rtcSetGeometryInstancedScene(geom, group(*g).scene);
+        const Matrix4 &m = shape.instance_to_world().matrix();
+        float xfm[12];
+        for (int c = 0; c < 4; ++c)
+            for (int r = 0; r < 3; ++r) xfm[3 * c + r] = float(m.m[r][c]);
+        rtcSetGeometryTransform(geom, 0, RTC_FORMAT_FLOAT3X4_COLUMN_MAJOR, xfm);
+    } else {
+        geom = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_USER);
+        rtcSetGeometryUserPrimitiveCount(geom, shape.primitive_count());
+        rtcSetGeometryUserData(geom, const_cast<Shape *>(&shape));
+        rtcSetGeometryBoundsFunction(geom, user_bounds, nullptr);
+        rtcSetGeometryIntersectFunction(geom, user_intersect);
+        rtcSetGeometryOccludedFunction(geom, user_occluded);
+    }
+    rtcCommitGeometry(geom);
+    unsigned id = rtcAttachGeometry(set.scene, geom);
+    rtcReleaseGeometry(geom);
+    if (set.by_geom_id.size() <= id) set.by_geom_id.resize(id + 1);
+    set.by_geom_id[id] = &shape;
+}
+
+const GeometrySet &Scene::Embree::group(const Shape &group) {
+    auto it = groups.find(&group);
+    if (it != groups.end()) return it->second;
+    GeometrySet set;
+    set.scene = new_scene(device);
+    for (const auto &shape : *group.group_shapes()) attach(set, *shape);
+    rtcCommitScene(set.scene);
+    return groups.emplace(&group, std::move(set)).first->second;
+}
+
 Scene::Scene(SceneObjects objects) : m_obj(std::move(objects)), m_embree(new Embree) {
     Embree &e = *m_embree;
     e.device = rtcNewDevice(nullptr);
     if (!e.device) throw Error("cannot create the Embree device");
-    e.scene = rtcNewScene(e.device);
-    rtcSetSceneFlags(e.scene, RTC_SCENE_FLAG_ROBUST);
-    rtcSetSceneBuildQuality(e.scene, RTC_BUILD_QUALITY_HIGH);
+    rtcSetDeviceMemoryMonitorFunction(e.device, count_bytes, &e.bytes);
+    e.top.scene = new_scene(e.device);
 
     for (const auto &shape : m_obj.shapes) {
-        RTCGeometry geom;
-        if (const Mesh *mesh = shape->as_mesh()) {
-            if (mesh->triangle_count() == 0) {
-                e.by_geom_id.push_back(shape.get());
-                continue;
-            }
-            geom = rtcNewGeometry(e.device, RTC_GEOMETRY_TYPE_TRIANGLE);
-            // Copies: Embree reads vertices with 16-byte loads past the last element.
-            auto *v = static_cast<float *>(
-                rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
-                                        sizeof(Point3f), mesh->positions().size()));
-            std::memcpy(v, mesh->positions().data(), mesh->positions().size() * sizeof(Point3f));
-            auto *i = static_cast<uint32_t *>(
-                rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
-                                        3 * sizeof(uint32_t), mesh->triangle_count()));
-            std::memcpy(i, mesh->indices().data(), mesh->indices().size() * sizeof(uint32_t));
-        } else {
-            geom = rtcNewGeometry(e.device, RTC_GEOMETRY_TYPE_USER);
-            rtcSetGeometryUserPrimitiveCount(geom, shape->primitive_count());
-            rtcSetGeometryUserData(geom, const_cast<Shape *>(shape.get()));
-            rtcSetGeometryBoundsFunction(geom, user_bounds, nullptr);
-            rtcSetGeometryIntersectFunction(geom, user_intersect);
-            rtcSetGeometryOccludedFunction(geom, user_occluded);
-        }
-        rtcCommitGeometry(geom);
-        unsigned id = rtcAttachGeometry(e.scene, geom);
-        rtcReleaseGeometry(geom);
-        if (e.by_geom_id.size() <= id) e.by_geom_id.resize(id + 1);
-        e.by_geom_id[id] = shape.get();
+        // A group only shows through its instances.
+        if (shape->group_shapes()) continue;
+        e.attach(e.top, *shape);
         BoundingBox b = shape->bbox();
         if (b.valid()) m_bbox.expand(b.lo), m_bbox.expand(b.hi);
     }
-    rtcCommitScene(e.scene);
+    rtcCommitScene(e.top.scene);
     if (rtcGetDeviceError(e.device) != RTC_ERROR_NONE)
         throw Error("Embree failed to build the scene");
 
@@ -128,6 +205,10 @@ Scene::Scene(SceneObjects objects) : m_obj(std::move(objects)), m_embree(new Emb
 
 Scene::~Scene() = default;
 
+int64_t Scene::accel_bytes() const {
+    return m_embree->bytes.load();
+}
+
 SurfaceInteraction Scene::ray_intersect(const Ray &ray) const {
     RTCIntersectContext ctx;
     rtcInitIntersectContext(&ctx);
@@ -135,11 +216,23 @@ SurfaceInteraction Scene::ray_intersect(const Ray &ray) const {
     rh.ray = {ray.o.x, ray.o.y, ray.o.z,  ray.tmin, ray.d.x, ray.d.y,
               ray.d.z, 0,       ray.tmax, ~0u,      0,       0};
     rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-    rtcIntersect1(m_embree->scene, &ctx, &rh);
+    rtcIntersect1(m_embree->top.scene, &ctx, &rh);
     if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return {};
-    const Shape *shape = m_embree->by_geom_id[rh.hit.geomID];
-    return shape->compute_surface_interaction(ray, rh.ray.tfar, rh.hit.primID,
-                                              {rh.hit.u, rh.hit.v});
+    if (rh.hit.instID[0] == RTC_INVALID_GEOMETRY_ID) {
+        const Shape *shape = m_embree->top.by_geom_id[rh.hit.geomID];
+        return shape->compute_surface_interaction(ray, rh.ray.tfar, rh.hit.primID,
+                                                  {rh.hit.u, rh.hit.v});
+    }
+    // An instance: the group's shape completes the hit in group space (Embree's t is the same
+    // along the untransformed, unnormalized local ray), then it moves to world space.
+    const Shape *instance = m_embree->top.by_geom_id[rh.hit.instID[0]];
+    const GeometrySet &group = m_embree->groups.at(instance->instanced_group());
+    const Transform &to_world = instance->instance_to_world();
+    Transform to_local = to_world.inverse();
+    Ray local(to_local.apply_point(ray.o), to_local.apply_vector(ray.d), ray.tmin, ray.tmax);
+    SurfaceInteraction si = group.by_geom_id[rh.hit.geomID]->compute_surface_interaction(
+        local, rh.ray.tfar, rh.hit.primID, {rh.hit.u, rh.hit.v});
+    return instance_to_world(si, to_world, ray.d);
 }
 
 bool Scene::ray_test(const Ray &ray) const {
@@ -147,7 +240,7 @@ bool Scene::ray_test(const Ray &ray) const {
     rtcInitIntersectContext(&ctx);
     RTCRay r{ray.o.x, ray.o.y, ray.o.z,  ray.tmin, ray.d.x, ray.d.y,
              ray.d.z, 0,       ray.tmax, ~0u,      0,       0};
-    rtcOccluded1(m_embree->scene, &ctx, &r);
+    rtcOccluded1(m_embree->top.scene, &ctx, &r);
     return r.tfar < 0;
 }
 

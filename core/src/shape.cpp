@@ -52,6 +52,11 @@ float Shape::pdf_direction(const SurfaceInteraction &ref, const DirectionSample 
     return ds.dist * ds.dist / (cos * area);
 }
 
+const Transform &Shape::instance_to_world() const {
+    static const Transform identity;
+    return identity;
+}
+
 Color Shape::eval_attribute(const std::string &name, const SurfaceInteraction &, int *) const {
     fail("mesh attribute '{}' requested from a {} shape, which has no mesh attributes", name,
          plugin_name());

@@ -11,9 +11,10 @@ namespace radiant {
 using MeshReader = TriangleMesh (*)(const std::string &path, bool face_normals, bool flip_tex);
 
 /// A mesh loaded from the file named by the `filename` parameter, with Mitsuba's mesh
-/// parameters: `face_normals` (drop the file's vertex normals), `flip_tex_coords` (v -> 1-v),
+/// parameters: `face_normals` (drop vertex normals), `flip_tex_coords` (v -> 1-v),
 /// `flip_normals` and `to_world`. Vertex normals and texture coordinates are kept exactly
-/// when the file has them; none are generated.
+/// when the file has them; a file without normals gets Mitsuba's angle-weighted vertex
+/// normals unless `face_normals` is set. Texture coordinates are never generated.
 class MeshFile : public Mesh {
 protected:
     /// `flip_tex_default` is the format's default for `flip_tex_coords` in Mitsuba.

@@ -60,6 +60,9 @@ public:
     Sensor &sensor() const { return *m_obj.sensor; }
     Integrator &integrator() const { return *m_obj.integrator; }
     const BoundingBox &bbox() const { return m_bbox; }
+    /// Bytes Embree holds for this scene (BVHs and its copies of the geometry); a shapegroup's
+    /// count once however many instances show it.
+    int64_t accel_bytes() const;
     /// The sphere around the bounding box; infinite emitters put their samples and rays on it.
     const BoundingSphere &bounding_sphere() const { return m_sphere; }
 

@@ -77,6 +77,16 @@ public:
     virtual Color eval_attribute(const std::string &name, const SurfaceInteraction &si,
                                  int *channels = nullptr) const;
 
+    /// Instancing (Mitsuba's `shapegroup` and `instance`): a group's shapes are built once into
+    /// their own BVH, which all its instances share; a group is not itself part of the scene.
+    /// A group returns its shapes here; other shapes return null.
+    virtual const std::vector<std::shared_ptr<Shape>> *group_shapes() const { return nullptr; }
+    /// An instance returns the group it shows (placed by `instance_to_world`); others null.
+    /// The scene intersects the group in its own space and hands out hits of the group's
+    /// shapes moved to world space.
+    virtual const Shape *instanced_group() const { return nullptr; }
+    virtual const Transform &instance_to_world() const;
+
     const BSDF *bsdf() const { return m_bsdf.get(); }
     const Emitter *emitter() const { return m_emitter.get(); }
     Emitter *emitter() { return m_emitter.get(); }
