@@ -25,6 +25,7 @@ find_package(pugixml REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(fmt REQUIRED)
 find_package(assimp REQUIRED)
+find_package(ZLIB REQUIRED)
 find_package(Boost REQUIRED)
 
 set(RADIANT_INSTALL_PLUGINS ON)

@@ -7,6 +7,9 @@
 
 #include <gtest/gtest.h>
 
+#include <zlib.h>
+
+#include <cstring>
 #include <fstream>
 
 using namespace radiant;
@@ -72,6 +75,49 @@ void expect_same_hit(const SurfaceInteraction &a, const SurfaceInteraction &b, c
     }
     EXPECT_NEAR(a.uv.x, b.uv.x, 1e-4f) << what;
     EXPECT_NEAR(a.uv.y, b.uv.y, 1e-4f) << what;
+}
+
+/// One mesh for the .serialized writer below.
+struct SerialMesh {
+    std::vector<double> positions, normals, uvs, colors;
+    std::vector<uint32_t> indices;
+    bool dp = false;
+};
+
+template <typename T>
+void put(std::string &s, T v) {
+    s.append(reinterpret_cast<const char *>(&v), sizeof v);
+}
+
+/// Mitsuba's .serialized layout, written independently of the reader (as
+/// tools/write_serialized.py does): header, zlib body, then the offsets dictionary.
+std::string write_serialized(const std::string &name, const std::vector<SerialMesh> &meshes,
+                             int version) {
+    std::string file;
+    std::vector<uint64_t> offsets;
+    for (const SerialMesh &m : meshes) {
+        offsets.push_back(file.size());
+        put<uint16_t>(file, 0x041C), put<uint16_t>(file, uint16_t(version));
+        std::string body;
+        uint32_t flags = (m.dp ? 0x2000 : 0x1000) | (m.normals.empty() ? 0 : 1) |
+                         (m.uvs.empty() ? 0 : 2) | (m.colors.empty() ? 0 : 8);
+        put(body, flags);
+        if (version == 4) body += std::string("part") + '\0';
+        put<uint64_t>(body, m.positions.size() / 3), put<uint64_t>(body, m.indices.size() / 3);
+        for (auto *array : {&m.positions, &m.normals, &m.uvs, &m.colors})
+            for (double v : *array) m.dp ? put(body, v) : put(body, float(v));
+        for (uint32_t i : m.indices) put(body, i);
+        uLongf size = compressBound(uLong(body.size()));
+        std::string packed(size, '\0');
+        compress(reinterpret_cast<Bytef *>(packed.data()), &size,
+                 reinterpret_cast<const Bytef *>(body.data()), uLong(body.size()));
+        file += packed.substr(0, size);
+    }
+    for (uint64_t o : offsets) version == 4 ? put(file, o) : put(file, uint32_t(o));
+    put(file, uint32_t(meshes.size()));
+    std::string path = test::write_temp(name, "");
+    std::ofstream(path, std::ios::binary) << file;
+    return path;
 }
 
 } // namespace
@@ -372,4 +418,79 @@ TEST(MeshFiles, GeneratedNormalsAndFaceNormalsAsMitsuba) {
         EXPECT_NEAR(p.uvs.at(0).y, v, 1e-6) << flag;
         EXPECT_EQ(p.normals.size(), 3u);
     }
+}
+
+TEST(Serialized, VersionsPrecisionsShapeIndexAndErrors) {
+    SerialMesh tri; // one triangle with normals, uvs and colours, in single precision
+    tri.positions = {0, 0, 0, 1, 0, 0, 0, 1, 0};
+    tri.normals = {0, 0, 1, 0, 0, 1, 0, 0, 1};
+    tri.uvs = {0, 0, 1, 0, 0, 0.5};
+    tri.colors = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+    tri.indices = {0, 1, 2};
+    SerialMesh quad; // two triangles, double precision, no normals
+    quad.positions = {0, 0, 1, 2, 0, 1, 2, 2, 1, 0, 2, 1};
+    quad.indices = {0, 1, 2, 0, 2, 3};
+    quad.dp = true;
+    for (int version : {3, 4}) {
+        std::string file =
+            write_serialized(fmt::format("two_v{}.serialized", version), {tri, quad}, version);
+        auto load = [&](const std::string &extra) {
+            return shape(fmt::format(R"(<shape type="serialized"><string name="filename"
+                value="{}"/>{}</shape>)",
+                                     file, extra));
+        };
+        TriangleMesh a = load("")->to_mesh();
+        ASSERT_EQ(a.positions.size(), 3u) << version;
+        EXPECT_EQ(a.indices.size(), 3u);
+        EXPECT_EQ(a.normals.size(), 3u);
+        ASSERT_EQ(a.uvs.size(), 3u);
+        EXPECT_EQ(a.uvs[2].y, 0.5f); // no flip: Mitsuba's serialized has no flip_tex_coords
+        auto b = load(R"(<integer name="shape_index" value="1"/>
+            <transform name="to_world"><translate x="1"/></transform>)");
+        EXPECT_NEAR(b->surface_area(), 4, 1e-6) << version;
+        TriangleMesh bm = b->to_mesh();
+        EXPECT_EQ(bm.positions.at(0).x, 1);
+        EXPECT_EQ(bm.positions.at(0).z, 1);
+        EXPECT_TRUE(bm.uvs.empty());
+        EXPECT_EQ(bm.normals.size(), 4u); // generated, as for OBJ and PLY
+        EXPECT_TRUE(load(R"(<integer name="shape_index" value="1"/>
+            <boolean name="face_normals" value="true"/>)")
+                        ->to_mesh()
+                        .normals.empty());
+        EXPECT_TRUE(
+            load(R"(<boolean name="face_normals" value="true"/>)")->to_mesh().normals.empty());
+        // Mitsuba 3.6.4 reads past the dictionary for shape_index == count; radiant says why.
+        for (auto [extra, msg] :
+             {std::pair{R"(<integer name="shape_index" value="2"/>)", "out of range"},
+              {R"(<integer name="shape_index" value="-1"/>)", "nonnegative"},
+              {R"(<boolean name="flip_tex_coords" value="true"/>)", "flip_tex_coords"}}) {
+            try {
+                load(extra);
+                ADD_FAILURE() << extra;
+            } catch (const Error &e) {
+                EXPECT_NE(std::string(e.what()).find(msg), std::string::npos) << e.what();
+            }
+        }
+    }
+    // Damaged files: wrong magic, wrong version, truncated compressed data.
+    std::string good = write_serialized("good.serialized", {tri}, 4);
+    std::ifstream in(good, std::ios::binary);
+    std::string bytes((std::istreambuf_iterator<char>(in)), {});
+    auto broken = [&](const char *name, std::string b, const char *msg) {
+        std::string path = test::write_temp(name, "");
+        std::ofstream(path, std::ios::binary) << b;
+        try {
+            shape(fmt::format(
+                R"(<shape type="serialized"><string name="filename" value="{}"/></shape>)", path));
+            ADD_FAILURE() << name;
+        } catch (const Error &e) {
+            EXPECT_NE(std::string(e.what()).find(msg), std::string::npos) << e.what();
+        }
+    };
+    std::string magic = bytes, ver = bytes;
+    magic[0] = 0x1D;
+    ver[2] = 5;
+    broken("magic.serialized", magic, "0x041C");
+    broken("version.serialized", ver, "version 5");
+    broken("cut.serialized", bytes.substr(0, 20), "damaged");
 }

@@ -38,11 +38,11 @@ std::vector<Normal3f> angle_weighted_normals(const TriangleMesh &mesh) {
 
 } // namespace
 
-MeshFile::MeshFile(const Properties &props, bool flip_tex_default, MeshReader reader)
+MeshFile::MeshFile(const Properties &props, std::optional<bool> flip_tex_default, MeshReader reader)
     : Mesh(props) {
     std::string path = props.get_string("filename");
     bool face_normals = props.get_bool("face_normals", false);
-    bool flip_tex = props.get_bool("flip_tex_coords", flip_tex_default);
+    bool flip_tex = flip_tex_default && props.get_bool("flip_tex_coords", *flip_tex_default);
     Transform to_world = props.get_transform("to_world", Transform());
     bool flip_normals = props.get_bool("flip_normals", false);
     if (std::filesystem::is_directory(path))

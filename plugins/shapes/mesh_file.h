@@ -4,11 +4,15 @@
 
 #include "radiant/mesh.h"
 
+#include <functional>
+#include <optional>
+
 namespace radiant {
 
 /// Reads the file at `path` into object space; `face_normals` drops vertex normals and
 /// `flip_tex` maps v to 1 - v. Throws radiant::Error with a message naming the file.
-using MeshReader = TriangleMesh (*)(const std::string &path, bool face_normals, bool flip_tex);
+using MeshReader =
+    std::function<TriangleMesh(const std::string &path, bool face_normals, bool flip_tex)>;
 
 /// A mesh loaded from the file named by the `filename` parameter, with Mitsuba's mesh
 /// parameters: `face_normals` (drop vertex normals), `flip_tex_coords` (v -> 1-v),
@@ -17,8 +21,9 @@ using MeshReader = TriangleMesh (*)(const std::string &path, bool face_normals, 
 /// normals unless `face_normals` is set. Texture coordinates are never generated.
 class MeshFile : public Mesh {
 protected:
-    /// `flip_tex_default` is the format's default for `flip_tex_coords` in Mitsuba.
-    MeshFile(const Properties &props, bool flip_tex_default, MeshReader reader);
+    /// `flip_tex_default` is the format's default for `flip_tex_coords` in Mitsuba; formats
+    /// whose Mitsuba plugin lacks that parameter pass nullopt.
+    MeshFile(const Properties &props, std::optional<bool> flip_tex_default, MeshReader reader);
 };
 
 } // namespace radiant
