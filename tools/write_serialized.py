@@ -9,7 +9,10 @@ version 3) and the mesh count (uint32). Everything is little endian.
 As a module: write(path, meshes, version=4), each mesh a dict with "positions" (list of
 (x, y, z)), "indices" (list of (i, j, k)) and optionally "normals", "uvs", "colors", "name",
 "double" (store floats in double precision) and "face_normals" (flag 0x0010).
-Run as a script, it writes the test meshes of the `shapes` validation scene.
+Run as a script, it writes the meshes of the `compat-shapes` validation scene:
+scenes/meshes/shapes.serialized (a tetrahedron with vertex normals, then a double-precision
+bumpy grid with uvs and no normals) and scenes/meshes/lowpoly.obj (a 6x4 UV sphere without
+normals, so the reader computes them).
 """
 import struct
 import sys
@@ -76,9 +79,39 @@ def bumpy_quad(n=8):
     return {"positions": pos, "uvs": uvs, "indices": idx, "double": True, "name": "bump"}
 
 
+def lowpoly_obj(path, segments=6, rings=4):
+    """One vertex per pole and `segments` per inner ring, so that no two vertices share a
+    position (Assimp would merge them where Mitsuba's OBJ reader does not)."""
+    import math
+    lines = ["v 0 0 1"]
+    for j in range(1, rings):
+        t = math.pi * j / rings
+        for i in range(segments):
+            p = 2 * math.pi * (i + 0.5 * (j % 2)) / segments
+            lines.append(f"v {math.sin(t) * math.cos(p):.6f} {math.sin(t) * math.sin(p):.6f} "
+                         f"{math.cos(t):.6f}")
+    bottom = 2 + (rings - 1) * segments
+    lines.append("v 0 0 -1")
+
+    def ring(j, i):  # OBJ index of vertex i of inner ring j (1-based rings)
+        return 2 + (j - 1) * segments + i % segments
+
+    for i in range(segments):
+        lines.append(f"f 1 {ring(1, i)} {ring(1, i + 1)}")
+        lines.append(f"f {bottom} {ring(rings - 1, i + 1)} {ring(rings - 1, i)}")
+    for j in range(1, rings - 1):
+        for i in range(segments):
+            a, b, c, d = ring(j, i), ring(j, i + 1), ring(j + 1, i), ring(j + 1, i + 1)
+            lines.append(f"f {a} {c} {d}")
+            lines.append(f"f {a} {d} {b}")
+    Path(path).write_text("\n".join(lines) + "\n")
+
+
 def main():
-    out = Path(sys.argv[1]) if len(sys.argv) > 1 else \
-        Path(__file__).resolve().parent.parent / "scenes" / "meshes" / "shapes.serialized"
+    folder = Path(sys.argv[1]) if len(sys.argv) > 1 else \
+        Path(__file__).resolve().parent.parent / "scenes" / "meshes"
+    out = folder / "shapes.serialized"
+    lowpoly_obj(folder / "lowpoly.obj")
     tet = tetrahedron()
     # Flat-shaded normals given per vertex would be wrong for a tetrahedron; give the
     # normalized positions (a smooth tetrahedron) so the normals are visible in the image.

@@ -123,6 +123,7 @@ public:
         DirectionSample ds;
         ds.p = Point3f(m_center + Vector3d(n) * m_radius);
         ds.n = m_flip ? -n : n;
+        ds.uv = uv_of(n); // textured area lights evaluate their radiance there
         Vector3f d = ds.p - ref.p;
         ds.dist = norm(d);
         if (!(ds.dist > 0)) return ds;

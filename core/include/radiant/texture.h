@@ -6,6 +6,7 @@
 #include "radiant/object.h"
 
 #include <optional>
+#include <utility>
 
 namespace radiant {
 
@@ -27,6 +28,9 @@ public:
     /// The largest value of each channel over the domain, where the texture knows it before
     /// rendering (Mitsuba 0.6's energy-conservation checks need it); empty otherwise.
     virtual std::optional<Color> maximum() const { return std::nullopt; }
+    /// Width and height in texels of a bitmap-backed texture, (1, 1) otherwise, as Mitsuba's
+    /// Texture::resolution (the `projector` emitter takes its aspect ratio from it).
+    virtual std::pair<int, int> resolution() const { return {1, 1}; }
 };
 
 /// A uniform colour; what plain values of texture parameters become.
