@@ -494,3 +494,26 @@ TEST(Serialized, VersionsPrecisionsShapeIndexAndErrors) {
     broken("version.serialized", ver, "version 5");
     broken("cut.serialized", bytes.substr(0, 20), "damaged");
 }
+
+TEST(Instancing, MeshAttributesInterpolateInTheGroupsSpace) {
+    // attribute-grid.ply: vertex colours on a [-1, 1]^2 grid. Through an instance the hit's
+    // position is in world space; the attribute must still be that of the same surface point.
+    std::string ply = std::string(RADIANT_SOURCE_DIR) + "/scenes/meshes/attribute-grid.ply";
+    const char *tf = R"(<rotate x="1" angle="20"/><translate x="0.3" y="-0.2" z="0.5"/>)";
+    Scene via(load_scene_string(in_scene(fmt::format(R"(<shape type="shapegroup" id="g">
+        <shape type="ply"><string name="filename" value="{}"/></shape></shape>
+        <shape type="instance"><ref id="g"/><transform name="to_world">{}</transform></shape>)",
+                                                     ply, tf))));
+    Scene direct(load_scene_string(in_scene(fmt::format(R"(<shape type="ply">
+        <string name="filename" value="{}"/><transform name="to_world">{}</transform></shape>)",
+                                                        ply, tf))));
+    for (Point3f o : {Point3f(0.1f, 0.2f, 4), Point3f(-0.6f, 0.5f, 4), Point3f(0.8f, -0.7f, 4)}) {
+        SurfaceInteraction a = hit(direct, o, {0, 0, -1}), b = hit(via, o, {0, 0, -1});
+        ASSERT_TRUE(a.is_valid() && b.is_valid());
+        Color ca = a.shape->eval_attribute("vertex_color", a),
+              cb = b.shape->eval_attribute("vertex_color", b);
+        EXPECT_NEAR(ca.r, cb.r, 1e-4);
+        EXPECT_NEAR(ca.g, cb.g, 1e-4);
+        EXPECT_NEAR(ca.b, cb.b, 1e-4);
+    }
+}

@@ -189,7 +189,8 @@ TEST(MeshAttribute, BinaryPolygonsAndMeshesWithoutAttributes) {
                      "end_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
     SurfaceInteraction si = hit_mesh(scene, plain, 0.2f, 0.2f);
     EXPECT_TRUE(si.shape->as_mesh()->attributes().empty());
-    EXPECT_FLOAT_EQ(si.shape->as_mesh()->bytes_per_triangle(), 3 * 12 + 12);
+    // Positions, indices and the vertex normals Mitsuba computes for files without them.
+    EXPECT_FLOAT_EQ(si.shape->as_mesh()->bytes_per_triangle(), 3 * 12 + 12 + 3 * 12);
 }
 
 TEST(MeshAttribute, MissingAttributesAndBadNamesAreErrors) {

@@ -2,7 +2,10 @@
 """Writes the small textures the validation scenes use (run with the tools venv):
 scenes/textures/sky.exr, a 64x32 lat-long sky with a gradient and a small bright sun, and
 scenes/textures/checker.png, a 64x64 sRGB checkerboard with a colour ramp, and the 32x32
-heightmap.png, normalmap.png and opacity.png of the wrapper-BSDF scene (normal-bump.xml)."""
+heightmap.png, normalmap.png and opacity.png of the wrapper-BSDF scene (normal-bump.xml); for
+compat-emitters.xml: slide.png, a 16x8 sRGB picture that reads differently mirrored (the
+projector's and the spot's image orientation), and glow.exr, an 8x4 linear radiance
+pattern up to 6 for a textured area light."""
 import pathlib
 
 import mitsuba as mi
@@ -54,3 +57,20 @@ opacity = np.clip((d - 0.22) / 0.06, 0, 1)
 opacity[(V > 0.45) & (V < 0.55)] = 0.5
 img = (opacity * 255 + 0.5).astype(np.uint8)[..., None]
 mi.Bitmap(img, mi.Bitmap.PixelFormat.Y).write(str(out / "opacity.png"))
+
+# slide.png (sRGB, 16x8): a blue field with a red "L" in the top-left quarter and a yellow bar
+# along the bottom right; nothing about it is symmetric.
+sl = np.zeros((8, 16, 3), np.float32)
+sl[...] = [0.15, 0.25, 0.8]
+sl[1:6, 2] = [0.95, 0.1, 0.1]
+sl[5, 2:6] = [0.95, 0.1, 0.1]
+sl[6:8, 9:15] = [0.95, 0.85, 0.1]
+sl[2:4, 11:13] = [1, 1, 1]
+img = (sl * 255 + 0.5).astype(np.uint8)
+mi.Bitmap(img, mi.Bitmap.PixelFormat.RGB).write(str(out / "slide.png"))
+# glow.exr (linear, 8x4): a warm ramp with two hot cells.
+gy, gx = np.mgrid[0:4, 0:8].astype(np.float32)
+glow = np.stack([0.5 + 0.4 * gx, 0.4 + 0.3 * gy, 1.5 - 0.15 * gx], -1)
+glow[1, 2] = [6, 5, 2]
+glow[2, 6] = [1, 3, 6]
+mi.Bitmap(glow.astype(np.float32), mi.Bitmap.PixelFormat.RGB).write(str(out / "glow.exr"))

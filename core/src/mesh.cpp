@@ -127,6 +127,7 @@ SurfaceInteraction Mesh::compute_surface_interaction(const Ray &ray, float t, ui
     }
     si.sh_frame = Frame::from_tangent(ns, si.dp_du);
     si.prim_index = prim;
+    si.prim_uv = uv;
     si.shape = this;
     si.wi = si.to_local(-ray.d);
     return si;
@@ -180,13 +181,16 @@ Color Mesh::eval_attribute(const std::string &name, const SurfaceInteraction &si
         return nc == 3 ? Color(v[0], v[1], v[2]) : Color(v[0]);
     };
     if (attr->per_face()) return value(si.prim_index);
-    // Barycentrics of the hit point, from the areas of the sub-triangles it forms.
     const uint32_t *idx = &m_indices[3 * si.prim_index];
-    Point3f p0 = m_positions[idx[0]];
-    Vector3f e1 = m_positions[idx[1]] - p0, e2 = m_positions[idx[2]] - p0, d = si.p - p0;
-    Vector3f n = cross(e1, e2);
-    float inv = 1 / dot(n, n);
-    float b1 = dot(cross(d, e2), n) * inv, b2 = dot(cross(e1, d), n) * inv;
+    float b1 = si.prim_uv.x, b2 = si.prim_uv.y;
+    if (b1 < 0) {
+        // Not a ray hit: barycentrics from the areas of the sub-triangles the point forms.
+        Point3f p0 = m_positions[idx[0]];
+        Vector3f e1 = m_positions[idx[1]] - p0, e2 = m_positions[idx[2]] - p0, d = si.p - p0;
+        Vector3f n = cross(e1, e2);
+        float inv = 1 / dot(n, n);
+        b1 = dot(cross(d, e2), n) * inv, b2 = dot(cross(e1, d), n) * inv;
+    }
     return value(idx[0]) * (1 - b1 - b2) + value(idx[1]) * b1 + value(idx[2]) * b2;
 }
 

@@ -28,6 +28,10 @@ struct SurfaceInteraction {
     Vector3f wi;
     const Shape *shape = nullptr;
     uint32_t prim_index = 0;
+    /// Barycentrics (b1, b2) of a ray hit on a mesh triangle, negative for points that did not
+    /// come from one. Mesh attributes interpolate with them, which also works for hits through
+    /// an instance, whose `p` is in world space while the mesh is in its group's space.
+    Point2f prim_uv{-1, -1};
 
     bool is_valid() const { return t < Inf; }
     Vector3f to_world(Vector3f v) const { return sh_frame.to_world(v); }
