@@ -53,18 +53,22 @@ TEST(Needs, SecondMomentsOnlyWithMoment) {
 
 TEST(Needs, MeshesStoreNormalsAndUvsOnlyWhenTheFileHasThem) {
     // Per triangle: 4 vertices * 12 bytes / 2 triangles = 24 for positions, 12 for indices;
-    // normals add 24, uvs 16.
-    auto bytes = [](bool normals, bool uvs) {
+    // normals add 24, uvs 16. A file without normals gets Mitsuba's generated vertex normals
+    // unless face_normals is set, which is how such a mesh stores none.
+    auto bytes = [](bool normals, bool uvs, bool face_normals = true) {
         auto objs = load_scene_string(
             test::scene_xml(R"(<shape type="obj"><string name="filename" value=")" +
-                            obj_file(normals, uvs) + "\"/></shape>"));
+                            obj_file(normals, uvs) + "\"><boolean name=\"face_normals\" value=\"" +
+                            (face_normals ? "true" : "false") + "\"/></shape>"));
         const Mesh *m = objs.shapes.at(0)->as_mesh();
-        EXPECT_EQ(m->has_normals(), normals);
+        EXPECT_EQ(m->has_normals(), !face_normals);
         EXPECT_EQ(m->has_uvs(), uvs);
         return m->bytes_per_triangle();
     };
     EXPECT_FLOAT_EQ(bytes(false, false), 36.f);
-    EXPECT_FLOAT_EQ(bytes(true, false), 60.f);
+    EXPECT_FLOAT_EQ(bytes(true, false, false), 60.f);
+    EXPECT_FLOAT_EQ(bytes(false, false, false), 60.f);
     EXPECT_FLOAT_EQ(bytes(false, true), 52.f);
-    EXPECT_FLOAT_EQ(bytes(true, true), 76.f);
+    EXPECT_FLOAT_EQ(bytes(true, true, false), 76.f);
+    EXPECT_FLOAT_EQ(bytes(true, true), 52.f); // face_normals drops the file's normals too
 }
