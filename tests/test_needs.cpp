@@ -58,7 +58,7 @@ TEST(Needs, MeshesStoreNormalsAndUvsOnlyWhenTheFileHasThem) {
     auto bytes = [](bool normals, bool uvs, bool face_normals = true) {
         auto objs = load_scene_string(
             test::scene_xml(R"(<shape type="obj"><string name="filename" value=")" +
-                            obj_file(normals, uvs) + "\"><boolean name=\"face_normals\" value=\"" +
+                            obj_file(normals, uvs) + "\"/><boolean name=\"face_normals\" value=\"" +
                             (face_normals ? "true" : "false") + "\"/></shape>"));
         const Mesh *m = objs.shapes.at(0)->as_mesh();
         EXPECT_EQ(m->has_normals(), !face_normals);
