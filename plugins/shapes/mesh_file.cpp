@@ -1,5 +1,6 @@
 #include "mesh_file.h"
 
+#include <algorithm>
 #include <filesystem>
 
 namespace radiant {
@@ -53,7 +54,10 @@ MeshFile::MeshFile(const Properties &props, std::optional<bool> flip_tex_default
     } catch (const Error &e) {
         throw props.error("filename", e.message());
     }
-    if (!face_normals && mesh.normals.empty()) {
+    // (A non-finite vertex is left to set_geometry, which reports it in the file's coordinates.)
+    bool finite = std::all_of(mesh.positions.begin(), mesh.positions.end(),
+                              [](Point3f p) { return all_finite(p); });
+    if (!face_normals && mesh.normals.empty() && finite) {
         // Mitsuba computes them after to_world (angles change under non-uniform scales).
         for (Point3f &p : mesh.positions) p = to_world.apply_point(p);
         mesh.normals = angle_weighted_normals(mesh);
