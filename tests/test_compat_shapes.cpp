@@ -493,6 +493,37 @@ TEST(Serialized, VersionsPrecisionsShapeIndexAndErrors) {
     broken("magic.serialized", magic, "0x041C");
     broken("version.serialized", ver, "version 5");
     broken("cut.serialized", bytes.substr(0, 20), "damaged");
+    // A count far beyond the data is refused before anything is allocated.
+    SerialMesh huge = tri;
+    std::string big = write_serialized("huge.serialized", {huge}, 3);
+    {
+        std::ifstream hin(big, std::ios::binary);
+        std::string hb((std::istreambuf_iterator<char>(hin)), {});
+        // Rewrite the body with a vertex count of 2^60.
+        std::string body;
+        put<uint32_t>(body, 0x1000);
+        put<uint64_t>(body, uint64_t(1) << 60), put<uint64_t>(body, 1);
+        uLongf size = compressBound(uLong(body.size()));
+        std::string packed(size, '\0');
+        compress(reinterpret_cast<Bytef *>(packed.data()), &size,
+                 reinterpret_cast<const Bytef *>(body.data()), uLong(body.size()));
+        broken("count.serialized", hb.substr(0, 4) + packed.substr(0, size), "claims");
+    }
+    // Every truncation and many single-byte changes of a good file load or fail cleanly.
+    for (size_t n = 0; n < bytes.size(); ++n) {
+        for (int variant = 0; variant < 2; ++variant) {
+            std::string b = variant == 0 ? bytes.substr(0, n) : bytes;
+            if (variant == 1) b[n] = char(b[n] ^ 0x5A);
+            std::string path = test::write_temp("fuzz.serialized", "");
+            std::ofstream(path, std::ios::binary) << b;
+            try {
+                shape(fmt::format(
+                    R"(<shape type="serialized"><string name="filename" value="{}"/></shape>)",
+                    path));
+            } catch (const Error &) {
+            }
+        }
+    }
 }
 
 TEST(Instancing, MeshAttributesInterpolateInTheGroupsSpace) {

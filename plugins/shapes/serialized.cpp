@@ -47,8 +47,11 @@ struct Reader {
 
 /// Reads `count` rows of `dim` floats stored in single or double precision.
 std::vector<float> read_floats(Reader &r, uint64_t count, int dim, bool dp) {
+    // Checked before allocating: a damaged count must not ask for any amount of memory.
+    size_t bytes = size_t(dim) * (dp ? 8 : 4);
+    if (count > (r.data.size() - r.pos) / bytes)
+        fail("serialized mesh '{}' is truncated (it claims {} vertices)", r.path, count);
     std::vector<float> out(count * dim);
-    r.need(out.size() * (dp ? 8 : 4));
     for (float &v : out) v = dp ? float(r.get<double>()) : r.get<float>();
     return out;
 }
@@ -132,7 +135,8 @@ TriangleMesh read_serialized(const std::string &path, int64_t shape_index, bool 
     if (flags & HasColors) read_floats(r, vertices, 3, dp);
     // 64-bit indices only appear past 2^32 vertices, which radiant's meshes cannot index.
     if (vertices > 0xFFFFFFFFull) fail("serialized mesh '{}' has more than 2^32 vertices", path);
-    r.need(triangles * 12);
+    if (triangles > (data.size() - r.pos) / 12)
+        fail("serialized mesh '{}' is truncated (it claims {} triangles)", path, triangles);
     mesh.indices.resize(triangles * 3);
     for (uint32_t &i : mesh.indices) i = r.get<uint32_t>();
     return mesh;
