@@ -8,6 +8,7 @@
 #include <cmath>
 #include <csignal>
 #include <filesystem>
+#include <fstream>
 #include <sys/wait.h>
 #include <thread>
 #include <unistd.h>
@@ -95,7 +96,17 @@ TEST(Cli, InterruptStopsQuicklyAndWritesWhatWasRendered) {
               nullptr);
         _exit(127);
     }
-    std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+    // Interrupt once rendering has run a while: the worker threads exist only then, and a slow
+    // start (a sanitizer build) must not turn this into a kill before the handler is set.
+    auto threads = [pid] {
+        std::ifstream status("/proc/" + std::to_string(pid) + "/status");
+        for (std::string line; std::getline(status, line);)
+            if (line.starts_with("Threads:")) return std::stoi(line.substr(8));
+        return 0;
+    };
+    for (int i = 0; i < 600 && threads() < 2; ++i)
+        std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    std::this_thread::sleep_for(std::chrono::milliseconds(1000));
     auto sent = std::chrono::steady_clock::now();
     kill(pid, SIGINT);
     int status = 0;
