@@ -1,4 +1,7 @@
 add_subdirectory(path)
 add_subdirectory(moment)
 add_subdirectory(whitted)
+add_subdirectory(aov)
+add_subdirectory(direct)
+add_subdirectory(ptracer)
 add_subdirectory(volpath)

@@ -40,6 +40,14 @@ radiant_integrator_variant(path path_nomis RADIANT_TEST_DROP_NEE_MIS broken)
 # the references of scenes Mitsuba cannot render (tools/make_radiant_refs.sh).
 radiant_integrator_variant(path path_cosine RADIANT_TEST_COSINE_SAMPLING reference)
 
+# The direct integrator with its emitter samples' MIS weight dropped.
+add_library(test_direct_nomis MODULE ${PROJECT_SOURCE_DIR}/integrators/direct/direct.cpp)
+target_link_libraries(test_direct_nomis PRIVATE radiant::core)
+target_compile_definitions(test_direct_nomis PRIVATE RADIANT_PLUGIN_NAME="direct_nomis"
+  RADIANT_TEST_DROP_NEE_MIS)
+set_target_properties(test_direct_nomis PROPERTIES OUTPUT_NAME direct_nomis PREFIX "" SUFFIX ".so"
+  CXX_VISIBILITY_PRESET hidden LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests/plugins/broken)
+
 # Whitted with the Fresnel weighting of its reflection/refraction split dropped.
 add_library(test_whitted_nofresnel MODULE ${PROJECT_SOURCE_DIR}/integrators/whitted/whitted.cpp)
 target_link_libraries(test_whitted_nofresnel PRIVATE radiant::core)
@@ -71,6 +79,7 @@ function(radiant_test name)
   get_property(plugins GLOBAL PROPERTY RADIANT_PLUGINS)
   add_dependencies(${name} radiant test_bad_abi test_probe_first test_probe_second test_path_nomis
     test_whitted_nofresnel
+    test_direct_nomis
     test_path_cosine test_not_a_plugin test_throwing test_volpath_tracking test_volpath_nomis
     ${plugins})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
@@ -108,3 +117,6 @@ radiant_test(test_textures)
 radiant_test(test_classic)
 radiant_test(test_media)
 radiant_test(test_subsurface)
+radiant_test(test_compat_integrators)
+radiant_test(test_sensors)
+radiant_test(test_spectrum)

@@ -1,6 +1,7 @@
 // Reference tests: every scene of scenes/validation/list.txt rendered by the path tracer (by
-// volpath for the !volpath scenes, which hold participating media) passes `compare` against
-// its Mitsuba 3 reference, and the same comparison rejects three
+// volpath for the !volpath scenes, which hold participating media, and by the integrator the
+// scene names for the !own-integrator ones) passes `compare` against its Mitsuba 3
+// reference, and the same comparison rejects three
 // small, deliberate errors (asserted here, not through WILL_FAIL). Scenes flagged !whitted,
 // where Whitted's light transport equals the full one, are also rendered by `whitted`.
 // Scenes marked !radiant-ref use models Mitsuba 3 lacks; their reference is radiant's own
@@ -111,6 +112,8 @@ TEST_P(Reference, RejectsTwoPercentBias) {
 
 TEST_P(Reference, RejectsOneBounceLess) {
     const RefScene &s = GetParam();
+    if (s.flags.count("own-integrator") && !s.defines.count("max_depth"))
+        GTEST_SKIP() << "its integrator has no max_depth";
     ASSERT_TRUE(s.defines.count("max_depth")) << "list.txt must give max_depth for " << s.name;
     int depth = std::stoi(s.defines.at("max_depth"));
     CompareResult r = compare(render(s, {{"max_depth", std::to_string(depth - 1)}}), reference(s),

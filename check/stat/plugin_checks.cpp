@@ -118,12 +118,15 @@ std::vector<CheckResult> check_integrator(const std::string &name, const PluginC
         {"furnace: inside an emitting sphere = Le + albedo Le", closed, 1.5, !full},
         {"convex sphere under a uniform sky = albedo x sky", convex, 0.5, true}};
     // Reference scenes whose transport the integrator solves: all for full transport, the
-    // !whitted ones for Whitted's subset; none exist for the others.
+    // !whitted ones for Whitted's subset; none exist for the others. Scenes that render with
+    // their own integrator (!own-integrator) test that one, not the plugin checked here.
     std::vector<RefScene> refs;
     std::filesystem::path root = reference_root();
     if (o.reference_spp > 0 && !root.empty() && (t == Transport::Full || t == Transport::Whitted))
         for (const RefScene &s : read_reference_list(root))
-            if (t == Transport::Full || s.flags.count("whitted")) refs.push_back(s);
+            if ((t == Transport::Full || s.flags.count("whitted")) &&
+                !s.flags.count("own-integrator"))
+                refs.push_back(s);
     int applicable = int(refs.size());
     for (const Case &c : cases) applicable += c.applies;
     const double level = sidak(o.alpha, applicable);

@@ -26,6 +26,17 @@ fs::path reference_root() {
     return {};
 }
 
+/// The type of the first <integrator> of `s`'s scene file.
+static std::string first_integrator_type(const fs::path &root, const RefScene &s) {
+    std::ifstream in(root / s.file);
+    std::string xml((std::istreambuf_iterator<char>(in)), {});
+    const std::string tag = "<integrator type=\"";
+    size_t pos = xml.find(tag);
+    if (pos == std::string::npos) throw Error(fmt::format("{} names no integrator", s.file));
+    pos += tag.size();
+    return xml.substr(pos, xml.find('"', pos) - pos);
+}
+
 std::vector<RefScene> read_reference_list(const fs::path &root) {
     std::vector<RefScene> list;
     std::ifstream in(root / "scenes/validation/list.txt");
@@ -45,6 +56,7 @@ std::vector<RefScene> read_reference_list(const fs::path &root) {
             else
                 s.defines[kv.substr(0, kv.find('='))] = kv.substr(kv.find('=') + 1);
         }
+        if (s.flags.count("own-integrator")) s.integrator = first_integrator_type(root, s);
         if (!s.flags.count("speed-only")) list.push_back(s);
     }
     return list;
@@ -79,7 +91,8 @@ Estimate render_reference_scene(const fs::path &root, const RefScene &s,
 }
 
 std::string scene_integrator(const RefScene &s) {
-    return s.flags.count("volpath") ? "volpath" : "path";
+    if (s.flags.count("volpath")) return "volpath";
+    return s.integrator.empty() ? "path" : s.integrator;
 }
 
 std::string integrator_tag(const RefScene &s) {

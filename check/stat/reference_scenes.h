@@ -25,6 +25,8 @@ struct RefScene {
     /// Another scene whose reference this one shares (!ref=NAME), for an image that must
     /// equal another's; empty: its own.
     std::string reference;
+    /// The integrator a !own-integrator scene names (direct, ptracer); empty for the others.
+    std::string integrator;
 };
 
 /// The folder holding scenes/validation and scenes/refs: the source tree, or share/radiant
@@ -48,7 +50,7 @@ Estimate read_reference(const std::filesystem::path &root, const RefScene &s);
 inline const std::string PathIntegratorTag = "<integrator type=\"path\">";
 
 /// The integrator a scene names: `volpath` for the !volpath scenes (participating media,
-/// which `path` ignores), `path` for the others.
+/// which `path` ignores), its own for the !own-integrator scenes, `path` for the others.
 std::string scene_integrator(const RefScene &s);
 /// Its integrator element, the text a test replaces to render the scene with another one.
 std::string integrator_tag(const RefScene &s);

@@ -6,36 +6,61 @@
 namespace radiant {
 
 ImageBlock::ImageBlock(int ox, int oy, int w, int h, const ReconstructionFilter *filter,
-                       bool moments)
-    : m_ox(ox), m_oy(oy), m_w(w), m_h(h), m_filter(filter) {
+                       bool moments, int aovs)
+    : m_ox(ox), m_oy(oy), m_w(w), m_h(h), m_aovs(aovs), m_filter(filter) {
     m_border = filter ? int(std::ceil(filter->radius() - 0.5f)) : 0;
-    m_channels = moments ? 7 : 4;
+    m_channels = (moments ? 7 : 4) + aovs;
     m_data.assign(size_t(w + 2 * m_border) * (h + 2 * m_border) * m_channels, 0.0);
 }
 
-void ImageBlock::put(Point2f pos, Color value) {
+bool ImageBlock::weights(Point2f pos, int &x0, int &x1, int &y0, int &y1, float *wx,
+                         float *wy) const {
     // Pixel (i, j) has its centre at (i + 0.5, j + 0.5); the sample reaches every pixel whose
     // centre lies within the filter radius.
     float r = m_filter->radius();
-    int x0 = int(std::ceil(pos.x - 0.5f - r)), x1 = int(std::floor(pos.x - 0.5f + r));
-    int y0 = int(std::ceil(pos.y - 0.5f - r)), y1 = int(std::floor(pos.y - 0.5f + r));
-    int bw = m_w + 2 * m_border;
-    float wx[32], wy[32];
+    x0 = int(std::ceil(pos.x - 0.5f - r)), x1 = int(std::floor(pos.x - 0.5f + r));
+    y0 = int(std::ceil(pos.y - 0.5f - r)), y1 = int(std::floor(pos.y - 0.5f + r));
     x0 = std::max(x0, m_ox - m_border), x1 = std::min(x1, m_ox + m_w + m_border - 1);
     y0 = std::max(y0, m_oy - m_border), y1 = std::min(y1, m_oy + m_h + m_border - 1);
-    if (x1 - x0 >= 32 || y1 - y0 >= 32 || x1 < x0 || y1 < y0) return;
+    if (x1 - x0 >= 32 || y1 - y0 >= 32 || x1 < x0 || y1 < y0) return false;
     for (int x = x0; x <= x1; ++x) wx[x - x0] = m_filter->eval(x + 0.5f - pos.x);
     for (int y = y0; y <= y1; ++y) wy[y - y0] = m_filter->eval(y + 0.5f - pos.y);
+    return true;
+}
+
+void ImageBlock::put(Point2f pos, Color value, const float *aovs) {
+    int x0, x1, y0, y1;
+    float wx[32], wy[32];
+    if (!weights(pos, x0, x1, y0, y1, wx, wy)) return;
+    int first_aov = m_channels - m_aovs;
     for (int y = y0; y <= y1; ++y) {
         for (int x = x0; x <= x1; ++x) {
             float w = wx[x - x0] * wy[y - y0];
             if (w == 0) continue;
-            double *px =
-                &m_data[(size_t(y - m_oy + m_border) * bw + (x - m_ox + m_border)) * m_channels];
+            double *px = sums(x, y);
             px[0] += w * value.r, px[1] += w * value.g, px[2] += w * value.b, px[3] += w;
-            if (m_channels == 7)
+            if (first_aov == 7)
                 px[4] += w * value.r * value.r, px[5] += w * value.g * value.g,
                     px[6] += w * value.b * value.b;
+            for (int k = 0; k < m_aovs; ++k) px[first_aov + k] += w * aovs[k];
+        }
+    }
+}
+
+void ImageBlock::splat(Point2f pos, Color value) {
+    int x0, x1, y0, y1;
+    float wx[32], wy[32];
+    if (!weights(pos, x0, x1, y0, y1, wx, wy)) return;
+    double sx = 0, sy = 0;
+    for (int x = x0; x <= x1; ++x) sx += wx[x - x0];
+    for (int y = y0; y <= y1; ++y) sy += wy[y - y0];
+    if (!(sx * sy > 0)) return;
+    for (int y = y0; y <= y1; ++y) {
+        for (int x = x0; x <= x1; ++x) {
+            double w = double(wx[x - x0]) * wy[y - y0] / (sx * sy);
+            if (w == 0) continue;
+            double *px = sums(x, y);
+            px[0] += w * value.r, px[1] += w * value.g, px[2] += w * value.b;
         }
     }
 }
@@ -56,13 +81,15 @@ Film::Film(const Properties &props) {
         throw props.error("", "reconstruction filters wider than 15 pixels are not supported");
 }
 
-void Film::prepare(bool moments) {
+void Film::prepare(bool moments, const std::vector<std::string> &aovs) {
     m_moments = moments;
-    m_data.assign(size_t(m_width) * m_height * (moments ? 7 : 4), 0.0);
+    m_aovs = aovs;
+    m_data.assign(size_t(m_width) * m_height * ((moments ? 7 : 4) + aovs.size()), 0.0);
 }
 
 std::unique_ptr<ImageBlock> Film::create_block(int ox, int oy, int w, int h) const {
-    return std::make_unique<ImageBlock>(ox, oy, w, h, m_filter.get(), m_moments);
+    return std::make_unique<ImageBlock>(ox, oy, w, h, m_filter.get(), m_moments,
+                                        int(m_aovs.size()));
 }
 
 void Film::put_block(const ImageBlock &b) {
@@ -85,7 +112,8 @@ Image Film::develop() const {
     img.width = m_width, img.height = m_height;
     img.channels = {"R", "G", "B"};
     if (m_moments) img.channels.insert(img.channels.end(), {"m2.R", "m2.G", "m2.B"});
-    size_t c = m_moments ? 7 : 4, oc = img.channels.size();
+    img.channels.insert(img.channels.end(), m_aovs.begin(), m_aovs.end());
+    size_t base = m_moments ? 7 : 4, c = base + m_aovs.size(), oc = img.channels.size();
     img.data.resize(size_t(m_width) * m_height * oc);
     for (size_t i = 0; i < size_t(m_width) * m_height; ++i) {
         const double *src = &m_data[i * c];
@@ -94,6 +122,8 @@ Image Film::develop() const {
         for (int k = 0; k < 3; ++k) dst[k] = float(src[k] * inv);
         if (m_moments)
             for (int k = 0; k < 3; ++k) dst[3 + k] = float(src[4 + k] * inv);
+        for (size_t k = 0; k < m_aovs.size(); ++k)
+            dst[oc - m_aovs.size() + k] = float(src[base + k] * inv);
     }
     return img;
 }

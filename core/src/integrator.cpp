@@ -19,7 +19,8 @@ RenderStats SamplingIntegrator::render(const Scene &scene, const RenderOptions &
     const Sensor &sensor = scene.sensor();
     Film &film = sensor.film();
     const Sampler &proto = sensor.sampler();
-    film.prepare(wants_moments());
+    const std::vector<std::string> aovs = aov_names();
+    film.prepare(wants_moments(), aovs);
 
     const int w = film.width(), h = film.height();
     const int tx = (w + TileSize - 1) / TileSize, ty = (h + TileSize - 1) / TileSize;
@@ -37,6 +38,7 @@ RenderStats SamplingIntegrator::render(const Scene &scene, const RenderOptions &
         int bw = std::min(TileSize, w - ox), bh = std::min(TileSize, h - oy);
         auto block = film.create_block(ox, oy, bw, bh);
         auto sampler = proto.clone();
+        std::vector<float> aov(aovs.size());
         uint64_t bad = 0, taken = 0;
         // Checked every sample so that an interrupt stops within a fraction of a second; a
         // pixel cut short is normalized by the samples it has.
@@ -49,13 +51,14 @@ RenderStats SamplingIntegrator::render(const Scene &scene, const RenderOptions &
                     Point2f aperture = sampler->next_2d();
                     auto [ray, weight] =
                         sensor.sample_ray({pos.x / float(w), pos.y / float(h)}, aperture);
-                    Color L = weight * Li(scene, *sampler, ray);
+                    Color L = weight * (aov.empty() ? Li(scene, *sampler, ray)
+                                                    : sample(scene, *sampler, ray, aov.data()));
                     ++taken;
                     if (!L.is_finite()) {
                         ++bad;
                         continue;
                     }
-                    block->put(pos, L);
+                    block->put(pos, L, aov.data());
                 }
             }
         }

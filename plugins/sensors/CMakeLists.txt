@@ -1,1 +1,3 @@
 radiant_add_plugin(perspective SOURCES perspective.cpp)
+radiant_add_plugin(thinlens SOURCES thinlens.cpp)
+radiant_add_plugin(orthographic SOURCES orthographic.cpp)

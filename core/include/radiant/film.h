@@ -29,15 +29,30 @@ struct Image {
 /// A rectangle of pixels (with a border for the filter) that one thread writes to.
 class ImageBlock {
 public:
-    /// Channels: RGB, weight, and the second moment RGB when `moments` is set.
-    ImageBlock(int ox, int oy, int w, int h, const ReconstructionFilter *filter, bool moments);
-    /// Splats a sample at film position `pos` (pixels, continuous).
-    void put(Point2f pos, Color value);
+    /// Channels: RGB, weight, the second moment RGB when `moments` is set, then `aovs`
+    /// arbitrary output values.
+    ImageBlock(int ox, int oy, int w, int h, const ReconstructionFilter *filter, bool moments,
+               int aovs = 0);
+    /// Adds a sample at film position `pos` (pixels, continuous), weighted by the filter; `aovs`
+    /// points at the block's `aovs` extra values (may be null when it has none).
+    void put(Point2f pos, Color value, const float *aovs = nullptr);
+    /// Adds `value` spread over the pixels the filter reaches, with weights that sum to 1 and
+    /// without touching the weight channel: a light tracer's splat, whose pixel values are
+    /// sums rather than weighted means.
+    void splat(Point2f pos, Color value);
+    /// The channel sums of film pixel (x, y), which must lie in the block or its border.
+    double *sums(int x, int y) {
+        return &m_data[(size_t(y - m_oy + m_border) * (m_w + 2 * m_border) +
+                        (x - m_ox + m_border)) *
+                       m_channels];
+    }
     int channel_count() const { return m_channels; }
 
 private:
     friend class Film;
-    int m_ox, m_oy, m_w, m_h, m_border, m_channels;
+    /// Filter weights of the pixels around `pos`; false when the sample reaches none.
+    bool weights(Point2f pos, int &x0, int &x1, int &y0, int &y1, float *wx, float *wy) const;
+    int m_ox, m_oy, m_w, m_h, m_border, m_channels, m_aovs;
     const ReconstructionFilter *m_filter;
     /// Double sums: a pixel's thousands of samples must not lose digits (a mirror's exact
     /// reflection of a light is compared to Mitsuba's to 1e-5).
@@ -55,14 +70,15 @@ public:
     int height() const { return m_height; }
     const ReconstructionFilter *filter() const { return m_filter.get(); }
 
-    /// Allocates the accumulation buffer; `moments` adds second-moment channels.
-    void prepare(bool moments);
+    /// Allocates the accumulation buffer; `moments` adds second-moment channels, `aovs` names
+    /// extra channels (arbitrary output values, such as the `aov` integrator's depth).
+    void prepare(bool moments, const std::vector<std::string> &aovs = {});
     bool has_moments() const { return m_moments; }
     /// A block covering pixels [ox, ox+w) x [oy, oy+h) plus the filter border.
     std::unique_ptr<ImageBlock> create_block(int ox, int oy, int w, int h) const;
     /// Adds a block into the film. Callers merge blocks in a fixed order.
     void put_block(const ImageBlock &block);
-    /// Normalized image: R,G,B (and m2.R,m2.G,m2.B with moments).
+    /// Normalized image: R,G,B (and m2.R,m2.G,m2.B with moments, then the AOV channels).
     Image develop() const;
 
 protected:
@@ -71,6 +87,7 @@ protected:
 
 private:
     bool m_moments = false;
+    std::vector<std::string> m_aovs;
     std::vector<double> m_data;
 };
 

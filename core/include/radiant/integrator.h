@@ -10,6 +10,8 @@
 #include <atomic>
 #include <cstdint>
 #include <functional>
+#include <string>
+#include <vector>
 
 namespace radiant {
 
@@ -48,6 +50,15 @@ public:
     virtual void preprocess(const Scene &scene) {}
     /// Renders the scene's sensor into its film.
     virtual RenderStats render(const Scene &scene, const RenderOptions &opts) = 0;
+
+    /// Whether `render` can keep second moments in the film itself, for integrators that do not
+    /// render per camera sample (a light tracer): `moment` then wraps them by asking for it
+    /// with `set_record_moments`. Per-sample integrators get moments from the tiled loop.
+    virtual bool can_record_moments() const { return false; }
+    void set_record_moments(bool on) { m_record_moments = on; }
+
+protected:
+    bool m_record_moments = false;
 };
 
 class SamplingIntegrator : public Integrator {
@@ -58,6 +69,14 @@ public:
     virtual Color Li(const Scene &scene, Sampler &sampler, const Ray &ray) const = 0;
     /// Whether the film keeps second moments of the samples (the `moment` integrator).
     virtual bool wants_moments() const { return false; }
+    /// Names of the extra film channels that `sample` fills (arbitrary output values, as the
+    /// `aov` integrator writes them); none by default.
+    virtual std::vector<std::string> aov_names() const { return {}; }
+    /// `Li`, and the sample's AOV values in `aovs` (one per name of `aov_names`). The tiled
+    /// loop calls it instead of `Li` when there are AOVs.
+    virtual Color sample(const Scene &scene, Sampler &sampler, const Ray &ray, float *aovs) const {
+        return Li(scene, sampler, ray);
+    }
 };
 
 /// Mitsuba 3's MonteCarloIntegrator: the parameters every path tracer reads, max_depth (-1:

@@ -3,6 +3,7 @@
 
 #include "radiant/color.h"
 #include "radiant/film.h"
+#include "radiant/interaction.h"
 #include "radiant/object.h"
 #include "radiant/properties.h"
 #include "radiant/ray.h"
@@ -14,6 +15,18 @@
 namespace radiant {
 
 class Medium;
+
+/// A point of the sensor seen from a scene point (light tracing connects each vertex of a
+/// light path to the sensor through it).
+struct SensorDirectionSample {
+    /// Where the connection lands on the film: [0,1]^2, x right, y down, as `sample_ray` takes.
+    Point2f film_pos;
+    /// The point on the sensor (the pinhole, a point of the lens or of the orthographic plane).
+    Point3f p;
+    /// Unit direction from the reference point towards `p`, and the distance to it.
+    Vector3f d;
+    float dist = 0;
+};
 
 class Sensor : public Object {
 public:
@@ -27,6 +40,17 @@ public:
     /// A ray through `film_pos` in [0,1]^2 (x right, y down) with an aperture sample; returns
     /// the ray and its importance weight.
     virtual std::pair<Ray, Color> sample_ray(Point2f film_pos, Point2f aperture) const = 0;
+
+    /// Connects `ref` to the sensor with a lens sample `u` (light tracing). Returns the sensor
+    /// point and the importance weight: what a path arriving at `ref` with throughput beta
+    /// adds to the image, beta * f(ref.wi, d) * weight, lands at `film_pos` in units where a
+    /// pixel's value is (width * height / light paths) times the sum of what lands in it. The
+    /// weight is zero where `ref` is outside the view (and for sensors that cannot be reached
+    /// from a point, the default). Visibility is not tested.
+    virtual std::pair<SensorDirectionSample, Color> sample_direction(const SurfaceInteraction &ref,
+                                                                     Point2f u) const {
+        return {{}, {}};
+    }
 
     Film &film() const { return *m_film; }
     Sampler &sampler() const { return *m_sampler; }

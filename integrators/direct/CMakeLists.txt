@@ -1,0 +1,1 @@
+radiant_add_plugin(direct SOURCES direct.cpp)
