@@ -227,9 +227,11 @@ TEST(Parser, SpectraBecomeRgb) {
 <emitter type="point"><spectrum name="intensity" value="400:0, 550:0, 600:1, 700:1"/></emitter>)"));
     SurfaceInteraction ref;
     ref.p = {0, 0, 1};
+    // Inside an emitter a uniform spectrum is a flat emission spectrum, which Mitsuba's RGB
+    // variants turn into 0.5 x sRGB(XYZ 1, 1, 1) (tests/test_spectrum.cpp has its numbers).
     auto grey = objs.emitters[0]->sample_direction(ref, {0.5f, 0.5f}).second;
-    EXPECT_FLOAT_EQ(grey.r, 0.5f);
-    EXPECT_FLOAT_EQ(grey.b, 0.5f);
+    EXPECT_NEAR(grey.r, 0.602397f, 1e-5f);
+    EXPECT_NEAR(grey.b, 0.454458f, 1e-5f);
     // A flat spectrum is the equal-energy white E: luminance 1, and in sRGB (D65 white) about
     // (1.20, 0.95, 0.91).
     auto white = objs.emitters[1]->sample_direction(ref, {0.5f, 0.5f}).second;
@@ -254,7 +256,8 @@ TEST(Parser, CommandLineOverrides) {
     // The replacement keeps the parameters it reads; path's rr_depth is only warned about.
     opts.integrator = "whitted";
     objs = load_scene_string(
-        scene(R"(<integrator type="path"><integer name="max_depth" value="3"/><integer name="rr_depth" value="2"/></integrator>)"),
+        scene(
+            R"(<integrator type="path"><integer name="max_depth" value="3"/><integer name="rr_depth" value="2"/></integrator>)"),
         opts);
     EXPECT_EQ(objs.integrator->plugin_name(), "whitted");
 }

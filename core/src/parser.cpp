@@ -2,6 +2,7 @@
 #include "radiant/bsdf.h"
 #include "radiant/logging.h"
 #include "radiant/plugin.h"
+#include "spectrum.h"
 #include "xml_values.h"
 
 #include <pugixml.hpp>
@@ -136,7 +137,12 @@ private:
             p.type = PropertyType::Color, p.value = Color(v.x, v.y, v.z);
         } else if (tag == "spectrum") {
             check_attributes(f, n, {"name", "value", "filename"});
-            p.type = PropertyType::Color, p.value = parse_spectrum(f, n, *this);
+            // Mitsuba reads a spectrum directly inside an <emitter> as an emission spectrum.
+            SpectrumUse use =
+                spectrum_use((*this)(f, n, "name"), std::string(n.parent().name()) == "emitter");
+            fs::path file;
+            if (n.attribute("filename")) file = resolve((*this)(f, n, "filename"));
+            p.type = PropertyType::Color, p.value = parse_spectrum(f, n, *this, int(use), file);
         } else if (tag == "transform") {
             check_attributes(f, n, {"name"});
             p.type = PropertyType::Transform, p.value = parse_transform(f, n, *this);

@@ -1,15 +1,33 @@
-// Conversion of wavelength:value spectra to RGB (private to the parser).
+// Conversion of spectra to RGB as Mitsuba 3's RGB variants do it (private to the parser).
 #pragma once
 
 #include "radiant/color.h"
 
+#include <string>
 #include <vector>
 
 namespace radiant {
 
-/// Linear sRGB of a piecewise-linear spectrum, as Mitsuba's RGB variants convert it: the
-/// spectrum is integrated against the CIE 1931 matching functions over 360-830 nm, normalized
-/// by the integral of y-bar, then taken from XYZ to linear sRGB.
-Color spectrum_to_rgb(const std::vector<float> &wavelengths, const std::vector<float> &values);
+/// How a <spectrum> is read: reflectances and other bounded values are integrated against
+/// the CIE curves times the D65 illuminant and clamped to [0, 1]; values inside an <emitter>
+/// are integrated without D65 (a flat emission spectrum is then the purple-ish white of
+/// illuminant E in sRGB); `eta`, `k`, `int_ior` and `ext_ior` are integrated with D65 but
+/// not clamped above.
+enum class SpectrumUse { Bounded, Emission, Unbounded };
+
+/// The use of a spectrum named `name` whose parent element is an <emitter> or not, by
+/// Mitsuba 3.6's rules.
+SpectrumUse spectrum_use(const std::string &name, bool within_emitter);
+
+/// Linear sRGB of a piecewise-linear spectrum (wavelengths in nm, increasing), computed as
+/// Mitsuba 3.6's `spectrum_list_to_srgb` with its 5 nm CIE 1931 and D65 tables: 1000 points
+/// over 360-830 nm, zero outside the given range. Out-of-gamut results are clamped (below 0
+/// always, above 1 for bounded values); `clamped` reports it.
+Color spectrum_to_rgb(const std::vector<double> &wavelengths, const std::vector<double> &values,
+                      SpectrumUse use, bool *clamped = nullptr);
+
+/// RGB of a uniform spectrum of value `v`: `v` itself, except for emission, where Mitsuba
+/// converts the flat spectrum (XYZ = v, v, v) to sRGB.
+Color uniform_spectrum_to_rgb(double v, SpectrumUse use);
 
 } // namespace radiant

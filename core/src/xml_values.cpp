@@ -2,7 +2,9 @@
 #include "radiant/logging.h"
 #include "spectrum.h"
 
+#include <algorithm>
 #include <charconv>
+#include <fstream>
 #include <sstream>
 
 namespace radiant::xml {
@@ -118,36 +120,68 @@ Transform parse_transform(const File &f, pugi::xml_node node, const AttrReader &
     return t;
 }
 
-Color parse_spectrum(const File &f, pugi::xml_node n, const AttrReader &attr) {
-    if (n.attribute("filename")) throw Error("spectrum files are not supported yet", f.loc(n));
-    std::string s = attr(f, n, "value");
-    if (s.find(':') == std::string::npos) {
-        auto v = numbers(f, n, s);
-        if (v.size() != 1) throw Error("a uniform spectrum takes one value", f.loc(n));
-        return Color(float(v[0]));
+/// Reads a Mitsuba .spd file: lines of "wavelength value", '#' starts a comment.
+static void read_spd(const File &f, pugi::xml_node n, const std::filesystem::path &file,
+                     std::vector<double> &wl, std::vector<double> &val) {
+    std::string ext = file.extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(), ::tolower);
+    if (ext != ".spd")
+        throw Error(fmt::format("spectrum file '{}' must be a .spd file (lines of wavelength "
+                                "and value), as Mitsuba requires",
+                                file.string()),
+                    f.loc(n));
+    std::ifstream in(file);
+    if (!in) throw Error(fmt::format("cannot read spectrum file '{}'", file.string()), f.loc(n));
+    std::string line;
+    for (int lineno = 1; std::getline(in, line); ++lineno) {
+        line = line.substr(0, line.find('#'));
+        auto v = numbers(f, n, line);
+        if (v.empty()) continue;
+        if (v.size() != 2)
+            throw Error(
+                fmt::format("{}:{}: expected a wavelength and a value", file.string(), lineno),
+                f.loc(n));
+        wl.push_back(v[0]), val.push_back(v[1]);
     }
-    std::vector<float> wl, val;
-    std::string item;
-    std::stringstream ss(s);
-    while (std::getline(ss, item, ',')) {
-        size_t colon = item.find(':');
-        if (colon == std::string::npos)
-            throw Error(fmt::format("'{}' is not wavelength:value", item), f.loc(n));
-        auto a = numbers(f, n, item.substr(0, colon)), b = numbers(f, n, item.substr(colon + 1));
-        if (a.size() != 1 || b.size() != 1)
-            throw Error(fmt::format("'{}' is not wavelength:value", item), f.loc(n));
-        if (!wl.empty() && a[0] <= wl.back())
-            throw Error("spectrum wavelengths must increase", f.loc(n));
-        wl.push_back(float(a[0])), val.push_back(float(b[0]));
+}
+
+Color parse_spectrum(const File &f, pugi::xml_node n, const AttrReader &attr, int use_int,
+                     const std::filesystem::path &file) {
+    auto use = SpectrumUse(use_int);
+    std::vector<double> wl, val;
+    if (!file.empty()) {
+        if (n.attribute("value"))
+            throw Error("a <spectrum> takes a value or a filename, not both", f.loc(n));
+        read_spd(f, n, file, wl, val);
+    } else {
+        std::string s = attr(f, n, "value");
+        if (s.find(':') == std::string::npos) {
+            auto v = numbers(f, n, s);
+            if (v.size() != 1) throw Error("a uniform spectrum takes one value", f.loc(n));
+            return uniform_spectrum_to_rgb(v[0], use);
+        }
+        std::string item;
+        std::stringstream ss(s);
+        while (std::getline(ss, item, ',')) {
+            size_t colon = item.find(':');
+            if (colon == std::string::npos)
+                throw Error(fmt::format("'{}' is not wavelength:value", item), f.loc(n));
+            auto a = numbers(f, n, item.substr(0, colon)),
+                 b = numbers(f, n, item.substr(colon + 1));
+            if (a.size() != 1 || b.size() != 1)
+                throw Error(fmt::format("'{}' is not wavelength:value", item), f.loc(n));
+            wl.push_back(a[0]), val.push_back(b[0]);
+        }
     }
+    for (size_t i = 1; i < wl.size(); ++i)
+        if (!(wl[i] > wl[i - 1])) throw Error("spectrum wavelengths must increase", f.loc(n));
     if (wl.size() < 2) throw Error("a spectrum needs at least two wavelengths", f.loc(n));
-    Color c = spectrum_to_rgb(wl, val);
-    // Outside the sRGB gamut some components go negative; Mitsuba clamps them too.
-    if (c.r < 0 || c.g < 0 || c.b < 0) {
-        warn("{}: spectrum is outside the sRGB gamut, negative components clamped to 0",
-             f.loc(n).str());
-        for (int k = 0; k < 3; ++k) c[k] = std::max(c[k], 0.f);
-    }
+    bool clamped = false;
+    Color c = spectrum_to_rgb(wl, val, use, &clamped);
+    // Outside the sRGB gamut (or above 1 for a reflectance) Mitsuba clamps, and so does radiant.
+    if (clamped)
+        warn("{}: spectrum is outside the sRGB gamut{}; clamped to ({}, {}, {}) as Mitsuba does",
+             f.loc(n).str(), use == SpectrumUse::Bounded ? " or above 1" : "", c.r, c.g, c.b);
     return c;
 }
 

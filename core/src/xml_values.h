@@ -51,7 +51,10 @@ std::vector<double> numbers(const File &f, pugi::xml_node n, const std::string &
 Vector3f vec3(const File &f, pugi::xml_node n, float def, const AttrReader &attr);
 /// The operations of a <transform>, composed in file order.
 Transform parse_transform(const File &f, pugi::xml_node node, const AttrReader &attr);
-/// A <spectrum>: a uniform value, or wavelength:value pairs converted to RGB.
-Color parse_spectrum(const File &f, pugi::xml_node n, const AttrReader &attr);
+/// A <spectrum>: a uniform value, wavelength:value pairs, or the .spd file `file` (already
+/// resolved; empty when the element has no filename), converted to RGB for `use` (one of
+/// spectrum.h's SpectrumUse values) as Mitsuba 3's RGB variants do.
+Color parse_spectrum(const File &f, pugi::xml_node n, const AttrReader &attr, int use,
+                     const std::filesystem::path &file);
 
 } // namespace radiant::xml
