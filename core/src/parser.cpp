@@ -1,4 +1,5 @@
 #include "radiant/parser.h"
+#include "mitsuba_plugins.h"
 #include "radiant/bsdf.h"
 #include "radiant/logging.h"
 #include "radiant/plugin.h"
@@ -136,6 +137,7 @@ private:
             Vector3f v = vec3(f, n, 0, *this);
             p.type = PropertyType::Color, p.value = Color(v.x, v.y, v.z);
         } else if (tag == "spectrum") {
+            if (n.attribute("type")) throw unknown_element(f, n);
             check_attributes(f, n, {"name", "value", "filename"});
             // Mitsuba reads a spectrum directly inside an <emitter> as an emission spectrum.
             SpectrumUse use =
@@ -198,9 +200,23 @@ private:
             } else if (kind_from_tag(tag, kind)) {
                 props.set_object((*this)(f, c, "name", false), parse_object(f, c, kind), f.loc(c));
             } else {
-                throw Error(fmt::format("unknown element <{}>", tag), f.loc(c));
+                throw unknown_element(f, c);
             }
         }
+    }
+
+    /// The error for an element radiant does not know; a Mitsuba 3 object radiant lacks (a
+    /// <medium>, a <spectrum type=...>) is named with the page that lists what is supported.
+    Error unknown_element(const File &f, pugi::xml_node c) const {
+        std::string tag = c.name(), type = (*this)(f, c, "type", false);
+        const char *mitsuba_tag = type.empty() ? nullptr : mitsuba_plugin_tag(type);
+        if (mitsuba_tag && tag == mitsuba_tag)
+            return Error(fmt::format("the Mitsuba 3 {} plugin '{}' is not supported by radiant "
+                                     "yet; docs/scene-format.md (section \"Mitsuba 3 plugins\") "
+                                     "lists every Mitsuba 3 plugin and what radiant supports",
+                                     tag, type),
+                         f.loc(c));
+        return Error(fmt::format("unknown element <{}>", tag), f.loc(c));
     }
 
     void parse_scene_children(File &f, pugi::xml_node root) {
@@ -241,7 +257,7 @@ private:
             } else if (kind_from_tag(tag, kind)) {
                 add_top_level(f, c, kind, parse_object(f, c, kind));
             } else {
-                throw Error(fmt::format("unknown element <{}>", tag), f.loc(c));
+                throw unknown_element(f, c);
             }
         }
     }

@@ -1,4 +1,5 @@
 #include "radiant/plugin.h"
+#include "mitsuba_plugins.h"
 #include "radiant/logging.h"
 
 #include <dlfcn.h>
@@ -105,6 +106,13 @@ const PluginInfo &PluginRegistry::find(const std::string &name) {
         }
     }
     if (!info) {
+        // A Mitsuba 3 plugin radiant lacks gets one clear message naming it and the page that
+        // lists what radiant supports.
+        if (const char *tag = mitsuba_plugin_tag(name))
+            throw Error(fmt::format("the Mitsuba 3 {} plugin '{}' is not supported by radiant "
+                                    "yet; docs/scene-format.md (section \"Mitsuba 3 plugins\") "
+                                    "lists every Mitsuba 3 plugin and what radiant supports",
+                                    tag, name));
         std::string msg = fmt::format("unknown plugin '{}'", name);
         std::vector<std::pair<size_t, std::string>> close;
         for (const std::string &n : available(m_path)) close.push_back({edit_distance(name, n), n});
