@@ -119,8 +119,10 @@ public:
                     double mean = paths ? sum[k + j] * double(npix) / double(paths) : 0.0;
                     px[j] = mean;
                     if (!m_record_moments) continue;
+                    // A single chunk (fewer than 2 light paths) shows no spread.
                     double K = double(chunks);
-                    double var_chunk = std::max(sum2[k + j] / K - mean * mean, 0.0) * K / (K - 1);
+                    double var_chunk =
+                        K > 1 ? std::max(sum2[k + j] / K - mean * mean, 0.0) * K / (K - 1) : 0.0;
                     px[4 + j] = mean * mean + double(spp) * var_chunk / K;
                 }
             }
