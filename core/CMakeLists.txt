@@ -20,6 +20,7 @@ add_library(radiant-core SHARED
   src/spectrum.cpp
   src/texture.cpp
   src/transform.cpp
+  src/volume.cpp
   src/warp.cpp
   src/xml_values.cpp)
 add_library(radiant::core ALIAS radiant-core)

@@ -129,6 +129,7 @@ radiant_test(test_hard)
 radiant_test(test_textures)
 radiant_test(test_classic)
 radiant_test(test_media)
+radiant_test(test_volumes)
 radiant_test(test_subsurface)
 radiant_test(test_radiosity)
 # The radiosity tests call the mesher, form factors and solvers directly.

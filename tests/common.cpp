@@ -3,7 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -51,6 +53,15 @@ RunResult run_radiant(const std::string &args, const std::string &env) {
     int status = pclose(pipe);
     r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
     return r;
+}
+
+std::pair<double, double> channel_mean(const Image &img, int c) {
+    double s = 0, s2 = 0;
+    size_t n = 0, nc = img.channels.size();
+    for (size_t i = c; i < img.data.size(); i += nc, ++n)
+        s += img.data[i], s2 += img.data[i] * img.data[i];
+    double m = s / n;
+    return {m, std::sqrt(std::max(s2 / n - m * m, 0.0) / n)};
 }
 
 std::string write_temp(const std::string &name, const std::string &text) {

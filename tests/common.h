@@ -5,6 +5,7 @@
 #include "radiant/parser.h"
 
 #include <string>
+#include <utility>
 
 namespace radiant::test {
 
@@ -15,6 +16,10 @@ Image render_string(const std::string &xml, int threads = 0, const ParserOptions
 /// `res`x`res` film, `spp` samples and a camera at (0, 0, 4) looking at the origin.
 std::string scene_xml(const std::string &body, int res = 16, int spp = 4,
                       const std::string &integrator = "<integrator type=\"path\"/>");
+
+/// Mean and standard error of channel `c` over the pixels of an image (the pixels taken as
+/// independent estimates of one value).
+std::pair<double, double> channel_mean(const Image &img, int c);
 
 struct RunResult {
     int exit_code;

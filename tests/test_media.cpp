@@ -36,16 +36,6 @@ float hg(float cos, float g) {
     return (1 - g * g) / (4 * Pi * d * std::sqrt(d));
 }
 
-/// Mean and standard error of one channel of an image.
-std::pair<double, double> channel_mean(const Image &img, int c) {
-    double s = 0, s2 = 0;
-    size_t n = 0, nc = img.channels.size();
-    for (size_t i = c; i < img.data.size(); i += nc, ++n)
-        s += img.data[i], s2 += img.data[i] * img.data[i];
-    double m = s / n;
-    return {m, std::sqrt(std::max(s2 / n - m * m, 0.0) / n)};
-}
-
 const std::string VolPath = R"(<integrator type="volpath"/>)";
 
 /// An area light filling the view behind a 2-unit cube (z from -1 to 1) of `medium`; the
@@ -139,7 +129,7 @@ TEST(Homogeneous, TransmittanceIsExpOfMinusSigmaTTimesDistance) {
         Image img = test::render_string(
             slab_scene(medium, "<integrator type=\"" + integrator + "\"/>", 256));
         for (int c = 0; c < 3; ++c) {
-            auto [m, se] = channel_mean(img, c);
+            auto [m, se] = test::channel_mean(img, c);
             double expected = std::exp(-2.0 * sigma[c]);
             EXPECT_NEAR(m, expected, 4 * se + 1e-3 * expected) << integrator << " channel " << c;
         }
@@ -161,7 +151,7 @@ TEST(Homogeneous, SensorMediumAndShadowRaysAttenuate) {
         pos = xml.find("value=\"40\"");
         xml.replace(pos, 10, "value=\"2\"");
         Image img = test::render_string(xml);
-        auto [m, se] = channel_mean(img, 1);
+        auto [m, se] = test::channel_mean(img, 1);
         EXPECT_NEAR(m, std::exp(-0.3 * 5), 4 * se + 1e-3);
     }
     for (std::string integrator : {"volpath", "volpath_tracking"}) {
@@ -180,7 +170,7 @@ TEST(Homogeneous, SensorMediumAndShadowRaysAttenuate) {
         size_t pos = xml.find("value=\"40\"");
         xml.replace(pos, 10, "value=\"0.5\"");
         Image img = test::render_string(xml);
-        auto [m, se] = channel_mean(img, 0);
+        auto [m, se] = test::channel_mean(img, 0);
         double expected = 9.0 / 9.0 * InvPi * std::exp(-0.7 * 2);
         EXPECT_NEAR(m, expected, 4 * se + 2e-3 * expected) << integrator;
     }
@@ -204,7 +194,7 @@ TEST(Homogeneous, AlbedoOneFurnaceReturnsTheSky) {
                     R"(</shape><emitter type="constant"><rgb name="radiance" value="1"/></emitter>)",
                 8, 256, VolPath));
             for (int c = 0; c < 3; ++c) {
-                auto [m, se] = channel_mean(img, c);
+                auto [m, se] = test::channel_mean(img, c);
                 EXPECT_NEAR(m, 1, 4 * se + 1e-4) << bsdf << medium << " channel " << c;
             }
             for (float v : img.data) EXPECT_TRUE(std::isfinite(v) && v >= 0);

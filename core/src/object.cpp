@@ -5,7 +5,7 @@
 
 namespace radiant {
 
-static const std::array<std::pair<PluginKind, const char *>, 11> kind_tags = {{
+static const std::array<std::pair<PluginKind, const char *>, 12> kind_tags = {{
     {PluginKind::Integrator, "integrator"},
     {PluginKind::Sensor, "sensor"},
     {PluginKind::Film, "film"},
@@ -17,6 +17,7 @@ static const std::array<std::pair<PluginKind, const char *>, 11> kind_tags = {{
     {PluginKind::Texture, "texture"},
     {PluginKind::Medium, "medium"},
     {PluginKind::PhaseFunction, "phase"},
+    {PluginKind::Volume, "volume"},
 }};
 
 const char *kind_tag(PluginKind kind) {

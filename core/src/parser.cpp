@@ -292,6 +292,7 @@ private:
         case PluginKind::Texture:
         case PluginKind::Medium:
         case PluginKind::PhaseFunction:
+        case PluginKind::Volume:
             if (obj->id().empty())
                 throw Error(
                     fmt::format("a top-level <{}> needs an id to be referenced", kind_tag(kind)),

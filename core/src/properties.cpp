@@ -1,5 +1,6 @@
 #include "radiant/properties.h"
 #include "radiant/texture.h"
+#include "radiant/volume.h"
 
 #include <algorithm>
 #include <cmath>
@@ -123,6 +124,29 @@ std::shared_ptr<Texture> Properties::get_float_texture(const std::string &name,
     const Property *p = find(name);
     if (p && p->type == PropertyType::Object) return get_texture(name);
     return std::make_shared<ConstantTexture>(Color(get_float(name, def)));
+}
+
+std::shared_ptr<Volume> Properties::get_volume(const std::string &name,
+                                               std::optional<Color> def) const {
+    const Property *p = find(name);
+    if (p && p->type == PropertyType::Object) {
+        const ObjectPtr &obj = std::get<ObjectPtr>(p->value);
+        if (obj->kind() == PluginKind::Volume) {
+            p->used = true;
+            return std::static_pointer_cast<Volume>(obj);
+        }
+        if (obj->kind() != PluginKind::Texture)
+            throw Error(fmt::format("parameter '{}' expects a volume, a texture or a colour, got "
+                                    "a <{}>",
+                                    name, kind_tag(obj->kind())),
+                        p->loc, m_plugin);
+    }
+    std::shared_ptr<Texture> tex = get_texture(name, def);
+    try {
+        return std::make_shared<ConstantVolume>(tex, Transform());
+    } catch (const Error &e) {
+        throw error(name, e.message());
+    }
 }
 
 std::vector<ObjectPtr> Properties::take_objects(PluginKind kind) const {

@@ -17,7 +17,8 @@ enum class PluginKind {
     Emitter,
     Texture,
     Medium,
-    PhaseFunction
+    PhaseFunction,
+    Volume
 };
 
 /// The XML tag of a kind ("bsdf", "rfilter", ...).

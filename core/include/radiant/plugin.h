@@ -13,7 +13,7 @@
 namespace radiant {
 
 /// Bumped whenever an interface in core/include changes in a way that breaks plugins.
-constexpr int PluginAbiVersion = 2;
+constexpr int PluginAbiVersion = 3;
 
 using PluginFactory = ObjectPtr (*)(const Properties &);
 

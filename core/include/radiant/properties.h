@@ -18,6 +18,7 @@
 namespace radiant {
 
 class Texture;
+class Volume;
 
 enum class PropertyType { Bool, Integer, Float, String, Point, Vector, Color, Transform, Object };
 const char *type_name(PropertyType t);
@@ -65,6 +66,10 @@ public:
     /// A float parameter that may also be a nested texture (read with `Texture::eval_1`).
     std::shared_ptr<Texture> get_float_texture(const std::string &name,
                                                std::optional<float> def = {}) const;
+    /// A parameter that may be a nested <volume>; a texture, a number or a colour becomes a
+    /// constant volume filling the unit cube, as in Mitsuba.
+    std::shared_ptr<Volume> get_volume(const std::string &name,
+                                       std::optional<Color> def = {}) const;
 
     /// Nested objects of one kind, in file order; marks them used.
     std::vector<ObjectPtr> take_objects(PluginKind kind) const;
