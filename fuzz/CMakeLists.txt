@@ -3,7 +3,7 @@
 # a target on files; the tests replay every input in fuzz/regressions/NAME with it.
 option(RADIANT_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 get_property(plugins GLOBAL PROPERTY RADIANT_PLUGINS)
-foreach(target scene_xml mesh image)
+foreach(target scene_xml mesh image volume)
   set(sources ${target}.cpp fuzz_target.cpp)
   if(RADIANT_FUZZ)
     add_executable(fuzz_${target} ${sources})

@@ -433,6 +433,11 @@ TEST(Heterogeneous, ParameterChecks) {
         load(
             R"(<medium type="heterogeneous" name="interior"><float name="scale" value="-1"/></medium>)"),
         Error);
+    // Tracking steps of 1e-8 would not move a point at 1 in float.
+    EXPECT_THROW(
+        load(
+            R"(<medium type="heterogeneous" name="interior"><float name="scale" value="1e8"/></medium>)"),
+        Error);
     EXPECT_THROW(
         load(
             R"(<medium type="heterogeneous" name="interior"><float name="density" value="1"/></medium>)"),

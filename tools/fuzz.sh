@@ -3,13 +3,13 @@
 # and runs each for SECONDS (default 1200), seeded from the project's scenes, meshes and
 # images plus fuzz/regressions. Findings land in build-fuzz/fuzz-work/TARGET/; copy each crash
 # input into fuzz/regressions/TARGET/ once it is fixed, so that the test suite replays it.
-# Usage: tools/fuzz.sh [SECONDS] [TARGET...]   (targets: scene_xml mesh image)
+# Usage: tools/fuzz.sh [SECONDS] [TARGET...]   (targets: scene_xml mesh image volume)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-1200}
 shift || true
 targets=("$@")
-[ ${#targets[@]} -gt 0 ] || targets=(scene_xml mesh image)
+[ ${#targets[@]} -gt 0 ] || targets=(scene_xml mesh image volume)
 
 if ! command -v clang++ >/dev/null; then
   sudo=""
@@ -34,6 +34,7 @@ for t in "${targets[@]}"; do
           for f in scenes/meshes/*.obj tests/bad/data/*.obj; do seed mesh 1 "$f"; done ;;
     image) for f in scenes/textures/*.exr tests/bad/data/*.exr; do seed image 0 "$f"; done
            for f in scenes/textures/*.png tests/bad/data/*.png; do seed image 1 "$f"; done ;;
+    volume) for f in tests/hard/volumes/*.vol tests/bad/data/*.vol; do seed volume 0 "$f"; done ;;
   esac
   cp fuzz/regressions/"$t"/* "$work/corpus/" 2>/dev/null || true
   echo "fuzz: $t for $seconds s"

@@ -28,6 +28,20 @@ public:
         float majorant = m_scale * m_sigma_t->max();
         if (!(majorant >= 0) || !std::isfinite(majorant))
             throw props.error("sigma_t", "scale * sigma_t must be finite and not negative");
+        // Tracking steps have mean length 1 / majorant. Far below the float spacing of the
+        // box's coordinates they stop moving (tracking would never end), and across the box
+        // they would be too many to wait for.
+        const BoundingBox &box = m_sigma_t->bbox();
+        float size = 0;
+        for (int a = 0; a < 3; ++a)
+            size =
+                std::max({size, std::abs(box.lo[a]), std::abs(box.hi[a]), box.hi[a] - box.lo[a]});
+        if (majorant * size > MaxSteps)
+            throw props.error("sigma_t",
+                              fmt::format("scale * sigma_t reaches {:g} in a box whose coordinates "
+                                          "reach {:g}: tracking steps of 1 / {:g} would be too "
+                                          "small (majorant times box size must stay below {:g})",
+                                          majorant, size, majorant, MaxSteps));
         m_majorant = Color(majorant);
         m_is_homogeneous = false;
         m_has_spectral_extinction = props.get_bool("has_spectral_extinction", true);
@@ -49,6 +63,9 @@ public:
     }
 
 private:
+    /// Mean tracking steps across the box at most (and the float precision they need).
+    static constexpr float MaxSteps = 1e7f;
+
     std::shared_ptr<Volume> m_sigma_t, m_albedo;
     float m_scale = 1;
     Color m_majorant;
