@@ -93,9 +93,9 @@ public:
 private:
     enum class Wrap { Repeat, Mirror, Clamp };
 
-    /// floor(v) as an index; points absurdly far outside the grid are first brought within a
-    /// range where the conversion is exact (every wrap mode gives the same voxels there).
-    int cell(float v) const { return int(std::floor(std::clamp(v, -1e8f, 1e8f))); }
+    /// floor(v) as an index; points absurdly far outside the grid (or NaN) are first brought
+    /// within a range where the conversion is defined.
+    static int cell(float v) { return v > -1e8f ? int(std::floor(std::min(v, 1e8f))) : -100000000; }
 
     int64_t wrap(int64_t i, int64_t n) const {
         switch (m_wrap) {
