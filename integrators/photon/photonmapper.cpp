@@ -74,35 +74,24 @@ public:
     }
 
     Color Li(const Scene &scene, Sampler &sampler, const Ray &primary) const override {
-        Ray ray = primary;
-        Color L, beta(1.f);
-        float eta = 1;
-        bool camera_ray = true;
+        CameraPath path;
+        path.ray = primary;
+        Color L;
         for (uint32_t depth = 1; depth <= m_max_depth; ++depth) {
-            SurfaceInteraction si = scene.ray_intersect(ray);
+            SurfaceInteraction si = scene.ray_intersect(path.ray);
             if (!si.is_valid()) {
-                if (!(m_hide_emitters && camera_ray)) L += beta * scene.eval_environment(ray);
+                if (!(m_hide_emitters && path.camera_ray))
+                    L += path.beta * scene.eval_environment(path.ray);
                 break;
             }
-            if (const Emitter *em = si.emitter()) L += beta * em->eval(si);
+            if (const Emitter *em = si.emitter()) L += path.beta * em->eval(si);
             if (depth + 1 > m_max_depth) break;
             const BSDF *bsdf = si.bsdf();
-            if (bsdf->flags() & Smooth) L += beta * smooth_radiance(scene, sampler, si, depth);
+            if (bsdf->flags() & Smooth) L += path.beta * smooth_radiance(scene, sampler, si, depth);
             if (!(bsdf->flags() & Delta)) break;
             // Delta lobes by recursion: one sampled lobe (its Fresnel share picks it); a
             // smooth sample ends the path, its lobes being estimated above.
-            float u1 = sampler.next_1d();
-            auto [bs, w] = bsdf->sample({}, si, u1, sampler.next_2d());
-            if (w.is_black() || !(bs.sampled_flags & Delta)) break;
-            beta *= w;
-            eta *= bs.eta;
-            camera_ray = camera_ray && (bs.sampled_flags & Null);
-            ray = si.spawn_ray(si.to_world(bs.wo));
-            if (depth >= m_rr_depth) {
-                float q = std::min(beta.max_value() * eta * eta, 0.95f);
-                if (sampler.next_1d() >= q) break;
-                beta = beta / q;
-            }
+            if (!continue_delta(*bsdf, si, sampler, depth, m_rr_depth, path)) break;
         }
         return L;
     }

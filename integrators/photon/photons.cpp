@@ -182,4 +182,21 @@ PhotonBatch trace_photons(const Scene &scene, const EmitterTable &emitters,
     return batch;
 }
 
+bool continue_delta(const BSDF &bsdf, const SurfaceInteraction &si, Sampler &sampler,
+                    uint32_t depth, uint32_t rr_depth, CameraPath &path) {
+    float u1 = sampler.next_1d();
+    auto [bs, w] = bsdf.sample({}, si, u1, sampler.next_2d());
+    if (w.is_black() || !(bs.sampled_flags & Delta)) return false;
+    path.beta *= w;
+    path.eta *= bs.eta;
+    path.camera_ray = path.camera_ray && (bs.sampled_flags & Null);
+    path.ray = si.spawn_ray(si.to_world(bs.wo));
+    if (depth >= rr_depth) {
+        float q = std::min(path.beta.max_value() * path.eta * path.eta, 0.95f);
+        if (sampler.next_1d() >= q) return false;
+        path.beta = path.beta / q;
+    }
+    return true;
+}
+
 } // namespace radiant::photon

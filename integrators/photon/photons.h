@@ -88,6 +88,22 @@ bool has_delta_surfaces(const Scene &scene);
 /// over the geometric cosine (flux per area is the geometric projection). Zero at grazing.
 Color photon_bsdf(const BSDF &bsdf, const SurfaceInteraction &si, Vector3f wp);
 
+/// A camera path of the eye pass, which follows delta lobes until a smooth surface.
+struct CameraPath {
+    Ray ray;
+    Color beta = Color(1.f);
+    /// Relative index of refraction crossed so far (Russian roulette compresses by eta^2).
+    float eta = 1;
+    /// Still the camera ray, through null boundaries only (hide_emitters hides what it sees).
+    bool camera_ray = true;
+};
+
+/// Samples the lobes of `bsdf` at `si` and continues `path` along the sampled lobe if it is a
+/// delta one, with Russian roulette on beta * eta^2 from `rr_depth` on. False when the path
+/// ends: a smooth or failed sample (the smooth lobes are estimated by the caller), or roulette.
+bool continue_delta(const BSDF &bsdf, const SurfaceInteraction &si, Sampler &sampler,
+                    uint32_t depth, uint32_t rr_depth, CameraPath &path);
+
 /// The geometric normal at `si` turned towards world direction `w`.
 inline Vector3f normal_towards(const SurfaceInteraction &si, Vector3f w) {
     return dot(si.n, w) < 0 ? -si.n : si.n;

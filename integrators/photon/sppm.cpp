@@ -210,15 +210,16 @@ private:
     VisiblePoint camera_path(const Scene &scene, Sampler &sampler, Ray ray, Color beta,
                              Color &le) const {
         VisiblePoint vp;
-        bool camera_ray = true;
-        float eta = 1;
+        CameraPath path;
+        path.ray = ray, path.beta = beta;
         for (uint32_t depth = 1; depth <= m_max_depth; ++depth) {
-            SurfaceInteraction si = scene.ray_intersect(ray);
+            SurfaceInteraction si = scene.ray_intersect(path.ray);
             if (!si.is_valid()) {
-                if (!(m_hide_emitters && camera_ray)) le += beta * scene.eval_environment(ray);
+                if (!(m_hide_emitters && path.camera_ray))
+                    le += path.beta * scene.eval_environment(path.ray);
                 break;
             }
-            if (const Emitter *em = si.emitter()) le += beta * em->eval(si);
+            if (const Emitter *em = si.emitter()) le += path.beta * em->eval(si);
             // Photons add at least one segment.
             if (depth + 1 > m_max_depth) break;
             const BSDF *bsdf = si.bsdf();
@@ -226,23 +227,12 @@ private:
             if (smooth && delta) {
                 // Half the paths end here for the smooth lobes, half go on for the delta
                 // lobes (a sampled smooth lobe ends them: it is counted by the first half).
-                if (sampler.next_1d() < 0.5f) return make_vp(si, beta * 2, depth);
-                beta *= 2;
+                if (sampler.next_1d() < 0.5f) return make_vp(si, path.beta * 2, depth);
+                path.beta *= 2;
             } else if (smooth) {
-                return make_vp(si, beta, depth);
+                return make_vp(si, path.beta, depth);
             }
-            float u1 = sampler.next_1d();
-            auto [bs, w] = bsdf->sample({}, si, u1, sampler.next_2d());
-            if (w.is_black() || !(bs.sampled_flags & Delta)) break;
-            beta *= w;
-            eta *= bs.eta;
-            camera_ray = camera_ray && (bs.sampled_flags & Null);
-            ray = si.spawn_ray(si.to_world(bs.wo));
-            if (depth >= m_rr_depth) {
-                float q = std::min(beta.max_value() * eta * eta, 0.95f);
-                if (sampler.next_1d() >= q) break;
-                beta = beta / q;
-            }
+            if (!continue_delta(*bsdf, si, sampler, depth, m_rr_depth, path)) break;
         }
         return vp;
     }

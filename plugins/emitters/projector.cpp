@@ -5,6 +5,7 @@
 // constant texture lights a plane facing the projector evenly.
 #include "radiant/emitter.h"
 #include "radiant/plugin.h"
+#include "radiant/projective.h"
 #include "radiant/texture.h"
 #include "radiant/transform.h"
 
@@ -18,8 +19,8 @@ public:
         if (!(m_scale >= 0) || !std::isfinite(m_scale))
             throw props.error("scale", "scale must be finite and non-negative");
         auto [w, h] = m_irradiance->resolution();
-        m_tan_x = tan_half_fov_x(props, float(w) / float(h));
-        m_tan_y = m_tan_x * float(h) / float(w);
+        FovTangents tan = read_fov(props, float(w), float(h));
+        m_tan_x = tan.x, m_tan_y = tan.y;
         m_sensor_area = 4 * m_tan_x * m_tan_y;
         m_to_world = props.get_transform("to_world", Transform());
         m_local = m_to_world.inverse();
@@ -65,35 +66,6 @@ private:
         SurfaceInteraction si;
         si.p = m_position, si.uv = uv;
         return m_irradiance->eval(si);
-    }
-
-    /// tan(fov_x / 2) from fov + fov_axis or focal_length, as a perspective camera reads them
-    /// (Mitsuba's parse_fov), for an image of the given aspect ratio (width / height).
-    static float tan_half_fov_x(const Properties &props, float aspect) {
-        std::string axis = props.get_string("fov_axis", "x");
-        float fov;
-        if (props.has("fov")) {
-            if (props.has("focal_length"))
-                throw props.error("focal_length", "give either fov or focal_length, not both");
-            fov = props.get_float("fov");
-        } else {
-            // 35 mm film equivalent, along the diagonal.
-            std::string fl = props.get_string("focal_length", "50mm");
-            float f = std::strtof(fl.c_str(), nullptr);
-            if (!(f > 0)) throw props.error("focal_length", "focal_length must be like '50mm'");
-            fov = degrees(2 * std::atan(std::sqrt(36.f * 36.f + 24.f * 24.f) / (2 * f)));
-            axis = "diagonal";
-        }
-        if (!(fov > 0 && fov < 180)) throw props.error("fov", "fov must be in (0, 180) degrees");
-        float t = std::tan(radians(fov) / 2);
-        if (axis == "smaller") axis = aspect <= 1 ? "x" : "y";
-        if (axis == "larger") axis = aspect >= 1 ? "x" : "y";
-        if (axis == "x") return t;
-        if (axis == "y") return t * aspect;
-        if (axis == "diagonal") return t * aspect / std::sqrt(1 + aspect * aspect);
-        throw props.error("fov_axis", fmt::format("fov_axis '{}' is not one of x, y, diagonal, "
-                                                  "smaller, larger",
-                                                  axis));
     }
 
     std::shared_ptr<Texture> m_irradiance;

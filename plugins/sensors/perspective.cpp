@@ -1,7 +1,7 @@
 // Pinhole camera (Mitsuba 3 `perspective`). Camera space looks down +Z with +Y up and +X to
 // the left, so the left edge of the image sees +X.
-#include "projective.h"
 #include "radiant/plugin.h"
+#include "radiant/projective.h"
 #include "radiant/sensor.h"
 
 #include <cmath>

@@ -1,9 +1,9 @@
 // Perspective camera with a thin lens (Mitsuba 3 `thinlens`): rays leave a point of the
 // circular aperture towards the point of the focal plane that the pinhole camera would see,
 // so only the plane at focus_distance is sharp.
-#include "projective.h"
 #include "radiant/logging.h"
 #include "radiant/plugin.h"
+#include "radiant/projective.h"
 #include "radiant/sensor.h"
 #include "radiant/warp.h"
 

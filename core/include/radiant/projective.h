@@ -1,5 +1,6 @@
-// Field of view of the projective cameras (`perspective`, `thinlens`), read as Mitsuba 3 reads
-// it: fov along fov_axis, or a 35 mm equivalent focal_length measured along the diagonal.
+// Field of view of projective cameras (`perspective`, `thinlens`) and of the `projector`
+// emitter, read as Mitsuba 3 reads it: fov along fov_axis, or a 35 mm equivalent focal_length
+// measured along the diagonal.
 #pragma once
 
 #include "radiant/properties.h"
