@@ -17,8 +17,9 @@ public:
         m_nested = std::static_pointer_cast<BSDF>(bsdfs[0]);
         // The pass-through is a Null interaction (no scattering: wo = -wi, eta 1, weight 1), as
         // in Mitsuba: it counts towards max_depth, carries MIS weight 1 to an emitter found
-        // behind it, and keeps a hidden environment hidden. Shadow rays see masked surfaces as
-        // opaque, as in Mitsuba's path tracer: light through the holes comes by BSDF sampling.
+        // behind it, and keeps a hidden environment hidden. The path tracer's shadow rays see masked
+        // surfaces as opaque (light through the holes comes by BSDF sampling); volpath's cross
+        // them with eval_null_transmission, as Mitsuba's volpath does.
         m_flags = m_nested->flags() | Null;
     }
 
@@ -46,6 +47,13 @@ public:
 
     float pdf(const BSDFContext &ctx, const SurfaceInteraction &si, Vector3f wo) const override {
         return m_nested->pdf(ctx, si, wo) * opacity_at(si);
+    }
+
+    /// What a volumetric shadow ray lets through: the holes, and the nested BSDF's own null
+    /// transmission where the surface is opaque.
+    Color eval_null_transmission(const SurfaceInteraction &si) const override {
+        float opacity = opacity_at(si);
+        return Color(1.f) - (Color(1.f) - m_nested->eval_null_transmission(si)) * opacity;
     }
 
 private:

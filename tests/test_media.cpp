@@ -186,6 +186,30 @@ TEST(Homogeneous, SensorMediumAndShadowRaysAttenuate) {
     }
 }
 
+// A half-opaque mask between a white floor and the sky: volpath's shadow rays cross it with
+// its null transmission (1 - opacity, as Mitsuba's mask reports), which the MIS weight of
+// light found through its holes assumes. A mask that blocks shadow rays, as before, made the
+// floor 15% dark (0.220 against 0.259).
+TEST(Homogeneous, VolpathShadowRaysCrossMasksAsPathSees) {
+    auto mean = [](const std::string &integrator) {
+        Image img = test::render_string(test::scene_xml(R"(
+            <shape type="rectangle"><transform name="to_world"><scale value="5"/></transform>
+                <bsdf type="diffuse"><rgb name="reflectance" value="1"/></bsdf></shape>
+            <shape type="rectangle"><transform name="to_world"><scale value="5"/><translate z="1"/></transform>
+                <bsdf type="mask"><float name="opacity" value="0.5"/>
+                    <bsdf type="diffuse"><rgb name="reflectance" value="0"/></bsdf></bsdf></shape>
+            <emitter type="constant"><rgb name="radiance" value="1"/></emitter>)",
+                                                        8, 512,
+                                                        "<integrator type=\"" + integrator +
+                                                            "\"><integer name=\"max_depth\" "
+                                                            "value=\"4\"/></integrator>"));
+        return channel_mean(img, 0);
+    };
+    auto [path, path_se] = mean("path");
+    auto [vol, vol_se] = mean("volpath");
+    EXPECT_NEAR(vol, path, 4 * std::hypot(path_se, vol_se));
+}
+
 // White furnaces: a sphere of scattering, non-absorbing medium under a uniform sky of radiance
 // 1 returns 1 from every direction (in expectation: MIS, Russian roulette and the spectral
 // free-flight weights make single samples differ), whatever its boundary (null, or a lossless
