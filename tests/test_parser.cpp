@@ -104,6 +104,13 @@ TEST(Parser, UnknownPluginSuggestsCloseNamesAndListsFolders) {
     EXPECT_NE(msg.find("lib/radiant/plugins"), std::string::npos) << msg;
 }
 
+TEST(Parser, SuggestionsAreOfTheKindTheElementNeeds) {
+    // 'ply' is as close to 'pth' as 'path' but is a shape.
+    std::string msg = parse_error(scene(R"(<integrator type="pth"/>)"));
+    EXPECT_NE(msg.find("unknown plugin 'pth'; did you mean 'path'?"), std::string::npos) << msg;
+    EXPECT_EQ(msg.find("'ply'"), std::string::npos) << msg;
+}
+
 TEST(Parser, UnknownElementAndAttribute) {
     EXPECT_NE(parse_error(scene("<bsdff type=\"diffuse\"/>"))
                   .find("test.xml:2:1: unknown element <bsdff>"),

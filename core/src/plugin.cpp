@@ -83,14 +83,31 @@ const PluginInfo *PluginRegistry::open(const fs::path &file, const std::string &
 }
 
 const PluginInfo &PluginRegistry::get(const std::string &name, PluginKind kind) {
-    const PluginInfo *info = &find(name);
+    const PluginInfo *info = &find(name, kind);
     if (info->kind != kind)
         throw Error(fmt::format("plugin '{}' is a {} plugin and cannot be used as a <{}>", name,
                                 kind_tag(info->kind), kind_tag(kind)));
     return *info;
 }
 
-const PluginInfo &PluginRegistry::find(const std::string &name) {
+std::optional<PluginKind> PluginRegistry::kind_of(const std::string &name) {
+    for (const Entry &e : m_loaded)
+        if (e.name == name) return e.info->kind;
+    for (const fs::path &dir : m_path) {
+        fs::path file = dir / (name + ".so");
+        if (!fs::exists(file)) continue;
+        try {
+            const PluginInfo *info = open(file, name);
+            m_loaded.push_back({name, info});
+            return info->kind;
+        } catch (const Error &) {
+            return std::nullopt;
+        }
+    }
+    return std::nullopt;
+}
+
+const PluginInfo &PluginRegistry::find(const std::string &name, std::optional<PluginKind> kind) {
     std::lock_guard lock(m_mutex);
     const PluginInfo *info = nullptr;
     for (const Entry &e : m_loaded)
@@ -115,9 +132,13 @@ const PluginInfo &PluginRegistry::find(const std::string &name) {
                                     tag, name));
         std::string msg = fmt::format("unknown plugin '{}'", name);
         std::vector<std::pair<size_t, std::string>> close;
-        for (const std::string &n : available(m_path)) close.push_back({edit_distance(name, n), n});
+        const size_t limit = std::max<size_t>(2, name.size() / 2);
+        for (const std::string &n : available(m_path)) {
+            size_t d = edit_distance(name, n);
+            if (d <= limit && (!kind || kind_of(n) == kind)) close.push_back({d, n});
+        }
         std::sort(close.begin(), close.end());
-        if (!close.empty() && close.front().first <= std::max<size_t>(2, name.size() / 2)) {
+        if (!close.empty()) {
             msg += "; did you mean";
             for (size_t i = 0; i < close.size() && i < 3 && close[i].first <= close[0].first + 1;
                  ++i)

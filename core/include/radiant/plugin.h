@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -38,8 +39,9 @@ public:
     /// The plugin called `name`, opened on first request. Throws when it is missing, was built
     /// for another ABI, or is not of kind `kind`.
     const PluginInfo &get(const std::string &name, PluginKind kind);
-    /// The plugin called `name`, of whatever kind (for `radiant test-plugin`).
-    const PluginInfo &find(const std::string &name);
+    /// The plugin called `name`, of whatever kind (for `radiant test-plugin`). When it is
+    /// missing, the error suggests similar names, only plugins of kind `kind` if given.
+    const PluginInfo &find(const std::string &name, std::optional<PluginKind> kind = {});
     /// Creates an object from a plugin; checks that every parameter was read (with `lenient`,
     /// unread ones are only warned about).
     ObjectPtr create(const std::string &name, PluginKind kind, const Properties &props,
@@ -55,6 +57,8 @@ public:
 private:
     PluginRegistry();
     const PluginInfo *open(const std::filesystem::path &file, const std::string &name);
+    /// The kind of the plugin library `name` (opening it), or none if it cannot be opened.
+    std::optional<PluginKind> kind_of(const std::string &name);
 
     struct Entry {
         std::string name;
