@@ -66,6 +66,30 @@ TEST(Compare, ZTestWithoutTestVariance) {
     EXPECT_FALSE(compare(biased, ref).passed());
 }
 
+TEST(Compare, RenderWithoutVarianceGetsTheReferencesNoiseAtItsCount) {
+    // A 16-spp render against a 1024-spp reference: counting only the reference's noise (the
+    // old rule, kept for a render of unknown count) rejects nearly every pixel.
+    int passed = 0;
+    for (uint64_t s = 0; s < 10; ++s) {
+        Estimate t = synthetic(100 + s, 16, 0.5);
+        t.variance_of_mean.clear();
+        CompareResult r = compare(t, synthetic(200 + s, 1024, 0.5));
+        EXPECT_EQ(r.test_noise, CompareResult::TestNoise::FromReference);
+        passed += r.passed();
+    }
+    EXPECT_GE(passed, 8);
+    Estimate unknown = synthetic(300, 16, 0.5);
+    unknown.variance_of_mean.clear(), unknown.spp = 0;
+    CompareResult r = compare(unknown, synthetic(301, 1024, 0.5));
+    EXPECT_EQ(r.test_noise, CompareResult::TestNoise::Ignored);
+    EXPECT_FALSE(r.passed()) << r.summary();
+    EXPECT_NE(r.summary().find("render noise not counted"), std::string::npos);
+    // The added noise does not hide a 5% bias.
+    Estimate biased = synthetic(302, 16, 0.5, 1.05);
+    biased.variance_of_mean.clear();
+    EXPECT_FALSE(compare(biased, synthetic(303, 1024, 0.5)).passed());
+}
+
 TEST(Compare, ZeroVariancePixelsMustMatchExactly) {
     Estimate a = synthetic(8, 16, 0), b = a;
     EXPECT_TRUE(compare(a, b).passed());

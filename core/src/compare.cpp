@@ -110,6 +110,9 @@ CompareResult compare(const Estimate &test, const Estimate &ref, const CompareOp
     const double level = 1 - std::pow(1 - opts.alpha, 1.0 / double(n));
 
     CompareResult res;
+    if (!welch)
+        res.test_noise = test.spp > 0 && ref.spp > 0 ? CompareResult::TestNoise::FromReference
+                                                     : CompareResult::TestNoise::Ignored;
     res.p_values.width = res.difference.width = x.width;
     res.p_values.height = res.difference.height = x.height;
     res.p_values.channels = {"p"};
@@ -125,8 +128,7 @@ CompareResult compare(const Estimate &test, const Estimate &ref, const CompareOp
         // A render's own variance estimate misses the rare large samples it has not drawn yet;
         // the reference, from many more samples, knows them. Both estimate the same per-sample
         // variance, so the larger of the two, scaled to the render's count, is used.
-        if (welch && test.spp > 0 && ref.spp > 0)
-            vx = std::max(vx, vr * double(ref.spp) / double(test.spp));
+        if (test.spp > 0 && ref.spp > 0) vx = std::max(vx, vr * double(ref.spp) / double(test.spp));
         double var = vx + vr, p;
         if (var <= 0) {
             // Exact in both (a light seen directly or in a mirror): equal up to float rounding.
@@ -169,7 +171,13 @@ std::string CompareResult::summary() const {
                        "({:.2f}% pass, {} exact mismatches), global test {} (p {:.3g})",
                        passed() ? "PASS" : "FAIL", mse, relmse, 100 * bias, 100 * bias_stderr,
                        pixels_ok ? "ok" : "FAILED", 100 * pass_fraction, exact_mismatches,
-                       global_ok ? "ok" : "FAILED", global_p);
+                       global_ok ? "ok" : "FAILED", global_p) +
+           (test_noise == TestNoise::FromReference
+                ? "; no render variance: the reference's at the render's spp"
+            : test_noise == TestNoise::Ignored
+                ? "; render noise not counted (no variance or sample count): give --test-var, "
+                  "a moment EXR or --spp-test"
+                : "");
 }
 
 } // namespace radiant

@@ -43,6 +43,9 @@ struct CompareResult {
     /// Global test: p-value of the mean difference over its standard error.
     double global_p = 0;
     bool pixels_ok = false, global_ok = false;
+    /// How the render's noise was counted: its own variance, the reference's per-sample
+    /// variance at the render's sample count (no variance given), or not at all (no count).
+    enum class TestNoise { Own, FromReference, Ignored } test_noise = TestNoise::Own;
     /// Per pixel: smallest p over the channels; and the signed difference test - ref.
     Image p_values, difference;
     bool passed() const { return pixels_ok && global_ok; }
@@ -53,6 +56,8 @@ struct CompareResult {
 /// Compares `test` against `ref`; throws when the sizes differ. The render's variance is
 /// taken as the larger of its own estimate and the reference's per-sample variance scaled to
 /// the render's sample count (heavy-tailed pixels are otherwise underestimated at low counts).
+/// A render without a variance but with a known sample count gets the latter alone (the same
+/// estimator's noise, under the hypothesis tested); without a count its noise is left out.
 CompareResult compare(const Estimate &test, const Estimate &ref, const CompareOptions &opts = {});
 
 /// relMSE = mean over pixels and channels of (x - r)^2 / (r + 0.01)^2.
