@@ -12,6 +12,7 @@ class Perspective final : public Sensor {
 public:
     explicit Perspective(const Properties &props) : Sensor(props) {
         m_to_world = props.get_transform("to_world", Transform());
+        require_rigid(props, m_to_world);
         m_near = props.get_float("near_clip", 1e-2f);
         m_far = props.get_float("far_clip", 1e4f);
         if (!(m_near > 0) || !(m_far > m_near))

@@ -31,10 +31,7 @@ public:
             m_radius = std::numeric_limits<float>::epsilon();
         }
         if (!(m_focus > 0)) throw props.error("focus_distance", "must be positive");
-        for (int i = 0; i < 3; ++i)
-            if (std::abs(norm(m_to_world.column(i)) - 1) > 1e-4f)
-                throw props.error("to_world", "a thinlens camera's to_world must not scale "
-                                              "(as in Mitsuba)");
+        require_rigid(props, m_to_world);
         props.ignore({"srf"});
         m_tan = read_fov(props, float(m_film->width()), float(m_film->height()));
     }

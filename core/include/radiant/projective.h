@@ -4,6 +4,7 @@
 #pragma once
 
 #include "radiant/properties.h"
+#include "radiant/transform.h"
 
 #include <cmath>
 #include <string>
@@ -49,6 +50,16 @@ inline FovTangents read_fov(const Properties &props, float w, float h) {
                                                   "smaller, larger",
                                                   axis));
     return r;
+}
+
+/// Refuses a to_world that scales or shears (a reflection is fine), as Mitsuba's perspective
+/// and thinlens cameras do: their ray and importance formulas assume a rigid camera frame.
+inline void require_rigid(const Properties &props, const Transform &to_world) {
+    for (int i = 0; i < 3; ++i)
+        for (int j = i; j < 3; ++j)
+            if (std::abs(dot(to_world.column(i), to_world.column(j)) - (i == j)) > 1e-3f)
+                throw props.error("to_world", "the camera's to_world must not scale or shear "
+                                              "(as in Mitsuba)");
 }
 
 /// Importance weight of a projective camera for a scene point at distance `dist` from the
