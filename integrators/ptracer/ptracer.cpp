@@ -2,7 +2,8 @@
 // connected to the sensor, its contribution splatted where the sensor sees it. Emitters are
 // connected too (what the camera sees of them directly) unless hide_emitters. Light paths are
 // cut into fixed chunks; each renders into its own film-sized block and the blocks merge in
-// chunk order, so the image does not depend on the thread count. The spread of the chunk
+// chunk order, so the image does not depend on the thread count (a few chunks per thread are
+// in flight at once). The spread of the chunk
 // images gives each pixel's variance, which is how `moment` gets it from this integrator.
 #include "radiant/bsdf.h"
 #include "radiant/integrator.h"
@@ -97,14 +98,20 @@ public:
         };
 
         tbb::task_arena arena(opts.threads > 0 ? opts.threads : tbb::task_arena::automatic);
+        // Chunks run in windows of twice the thread count: a block waits for every earlier one
+        // to merge, so this bounds the film-sized blocks alive at once.
+        const uint64_t window = 2 * uint64_t(std::max(1, arena.max_concurrency()));
         arena.execute([&] {
-            tbb::parallel_for(
-                tbb::blocked_range<uint64_t>(0, chunks, 1),
-                [&](const tbb::blocked_range<uint64_t> &r) {
-                    for (uint64_t c = r.begin(); c != r.end(); ++c) render_chunk(c);
-                },
-                tbb::simple_partitioner());
+            for (uint64_t c0 = 0; c0 < chunks && !stop(); c0 += window)
+                tbb::parallel_for(
+                    tbb::blocked_range<uint64_t>(c0, std::min(chunks, c0 + window), 1),
+                    [&](const tbb::blocked_range<uint64_t> &r) {
+                        for (uint64_t c = r.begin(); c != r.end(); ++c) render_chunk(c);
+                    },
+                    tbb::simple_partitioner());
         });
+        // A stop between windows leaves the later chunks unrendered.
+        if (traced.load() < total && stop()) cancelled = true;
 
         // Pixel value: npix / paths * the sum of its splats. With moments, m2 is set so that
         // (m2 - mean^2) / spp is the variance of the mean that the chunk images show.
