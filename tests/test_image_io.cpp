@@ -47,6 +47,30 @@ TEST(ImageIO, PngThroughTheSrgbView) {
         EXPECT_NEAR(std::lround(back.data[i * 3] * 255), srgb8(ramp().data[i * 3]), 1) << i;
 }
 
+// Texels for bitmap and envmap: an 8-bit file decodes from sRGB (unless raw), float stays.
+TEST(ImageIO, ColorImagesDecodeIntegerFormatsFromSrgb) {
+    std::string png = test::write_temp("t.png", ""), exr = test::write_temp("t.exr", "");
+    write_image(ramp(), png, "sRGB");
+    write_image(ramp(), exr);
+    ColorImage lin = read_color_image(png), raw = read_color_image(png, true);
+    ColorImage flt = read_color_image(exr, false);
+    ASSERT_EQ(lin.width, 4);
+    ASSERT_EQ(lin.texels.size(), 4u);
+    // 0.18 encodes to 118/255, which decodes to 0.1812.
+    EXPECT_NEAR(lin.texels[1].g, 0.18f, 2e-3f);
+    EXPECT_NEAR(raw.texels[1].g, srgb8(0.18f) / 255.f, 1e-6f);
+    EXPECT_EQ(flt.texels[3].b, 4.f);
+    // An environment map from an 8-bit grey sky emits the decoded value (it took 118/255).
+    Image sky;
+    sky.width = 4, sky.height = 3, sky.channels = {"R", "G", "B"};
+    sky.data.assign(36, 0.18f);
+    std::string sky_png = test::write_temp("sky.png", "");
+    write_image(sky, sky_png, "sRGB");
+    Scene scene(load_scene_string(test::scene_xml(fmt::format(
+        R"(<emitter type="envmap"><string name="filename" value="{}"/></emitter>)", sky_png))));
+    EXPECT_NEAR(scene.eval_environment(Ray({0, 0, 0}, {0, 1, 0})).g, lin.texels[1].g, 1e-5f);
+}
+
 TEST(ImageIO, FilmicViewRollsOffHighlights) {
     std::string srgb = test::write_temp("s.jpg", ""), filmic = test::write_temp("f.png", "");
     write_image(ramp(), srgb, "sRGB");

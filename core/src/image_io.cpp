@@ -135,4 +135,25 @@ Image read_image(const fs::path &file) {
     return img;
 }
 
+ColorImage read_color_image(const std::filesystem::path &file, bool raw) {
+    Image img = read_image(file);
+    const std::string &format = img.metadata["radiant:source_format"];
+    const bool srgb = !raw && format != "half" && format != "float" && format != "double";
+    auto linear = [](float v) {
+        return v <= 0.04045f ? v / 12.92f : std::pow((v + 0.055f) / 1.055f, 2.4f);
+    };
+    ColorImage out;
+    out.width = img.width, out.height = img.height;
+    const size_t nc = img.channels.size();
+    out.texels.resize(size_t(img.width) * img.height);
+    for (size_t i = 0; i < out.texels.size(); ++i) {
+        const float *p = &img.data[i * nc];
+        Color c = nc >= 3 ? Color(p[0], p[1], p[2]) : Color(p[0]);
+        if (srgb)
+            for (int k = 0; k < 3; ++k) c[k] = linear(c[k]);
+        out.texels[i] = c;
+    }
+    return out;
+}
+
 } // namespace radiant

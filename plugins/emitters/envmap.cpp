@@ -99,26 +99,22 @@ public:
 
 private:
     void load(const Properties &props, const std::string &file, float scale) {
-        Image img;
+        ColorImage img;
         try {
-            img = read_image(file);
+            img = read_color_image(file);
         } catch (const Error &e) {
             throw props.error("filename", e.message());
         }
         m_w = img.width, m_h = img.height;
         if (m_w < 2 || m_h < 3)
             throw props.error("filename", "an environment map needs at least 2x3 pixels");
-        size_t nc = img.channels.size();
-        const std::vector<float> &data = img.data;
-        m_texels.resize(size_t(m_w) * m_h);
-        for (size_t k = 0; k < m_texels.size(); ++k) {
-            const float *p = &data[k * nc];
-            Color c = nc >= 3 ? Color(p[0], p[1], p[2]) : Color(p[0]);
+        m_texels = std::move(img.texels);
+        for (Color &c : m_texels) {
             for (int ch = 0; ch < 3; ++ch)
                 if (!std::isfinite(c[ch]) || c[ch] < 0)
                     throw props.error("filename",
                                       "environment map has negative or non-finite pixels");
-            m_texels[k] = c * scale;
+            c = c * scale;
         }
     }
 

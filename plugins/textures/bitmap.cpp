@@ -26,24 +26,15 @@ public:
         m_nearest = filter == "nearest";
         m_wrap = wrap == "repeat" ? Wrap::Repeat : wrap == "mirror" ? Wrap::Mirror : Wrap::Clamp;
 
-        Image img;
+        ColorImage img;
         try {
-            img = read_image(file);
+            img = read_color_image(file, raw);
         } catch (const Error &e) {
             throw props.error("filename", e.message());
         }
         m_w = img.width, m_h = img.height;
-        // Integer formats hold sRGB-encoded values unless the scene says they are raw.
-        const std::string &format = img.metadata["radiant:source_format"];
-        bool srgb = !raw && format != "half" && format != "float" && format != "double";
-        size_t nc = img.channels.size();
-        m_texels.resize(size_t(m_w) * m_h);
-        for (size_t i = 0; i < m_texels.size(); ++i) {
-            const float *p = &img.data[i * nc];
-            Color c = nc >= 3 ? Color(p[0], p[1], p[2]) : Color(p[0]);
-            if (srgb)
-                for (int k = 0; k < 3; ++k) c[k] = srgb_to_linear(c[k]);
-            m_texels[i] = c;
+        m_texels = std::move(img.texels);
+        for (const Color &c : m_texels) {
             m_mean += c;
             for (int k = 0; k < 3; ++k) m_max[k] = std::max(m_max[k], c[k]);
         }
@@ -79,10 +70,6 @@ public:
 
 private:
     enum class Wrap { Repeat, Mirror, Clamp };
-
-    static float srgb_to_linear(float v) {
-        return v <= 0.04045f ? v / 12.92f : std::pow((v + 0.055f) / 1.055f, 2.4f);
-    }
 
     int wrap(int i, int n) const {
         switch (m_wrap) {

@@ -22,4 +22,14 @@ void write_image(const Image &img, const std::filesystem::path &file,
 /// "radiant:source_format" names the file's own pixel type ("uint8", "half", "float", ...).
 Image read_image(const std::filesystem::path &file);
 
+/// An image as linear RGB texels, row by row from the top.
+struct ColorImage {
+    int width = 0, height = 0;
+    std::vector<Color> texels;
+};
+/// Reads an image for use as texels, as Mitsuba's Bitmap conversion does: one channel is
+/// broadcast to grey, channels past RGB are dropped, and integer formats are sRGB-encoded
+/// values decoded to linear unless `raw`. Float formats are taken as they are.
+ColorImage read_color_image(const std::filesystem::path &file, bool raw = false);
+
 } // namespace radiant
