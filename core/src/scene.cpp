@@ -264,11 +264,12 @@ std::pair<DirectionSample, Color> Scene::sample_emitter_direction(const SurfaceI
     if (ds.pdf == 0 || weight.is_black()) return {ds, {}};
     ds.pdf *= pmf;
     weight = weight / pmf;
-    if (test_visibility) {
-        Ray shadow = ds.dist < Inf ? ref.spawn_ray_to(ds.p) : ref.spawn_ray(ds.d);
-        if (ray_test(shadow)) return {ds, {}};
-    }
+    if (test_visibility && !unoccluded(ref, ds)) return {ds, {}};
     return {ds, weight};
+}
+
+bool Scene::unoccluded(const SurfaceInteraction &ref, const DirectionSample &ds) const {
+    return !ray_test(ds.dist < Inf ? ref.spawn_ray_to(ds.p) : ref.spawn_ray(ds.d));
 }
 
 float Scene::pdf_emitter_direction(const SurfaceInteraction &ref, const DirectionSample &ds,

@@ -104,8 +104,7 @@ private:
                 if (ds.pdf == 0 || weight.is_black()) continue;
                 Color f = bsdf.eval(ctx, si, si.to_local(ds.d));
                 if (f.is_black()) continue;
-                Ray shadow = ds.dist < Inf ? si.spawn_ray_to(ds.p) : si.spawn_ray(ds.d);
-                if (!scene.ray_test(shadow)) sum += f * weight;
+                if (scene.unoccluded(si, ds)) sum += f * weight;
             }
             L += sum / float(n);
         }

@@ -39,6 +39,9 @@ public:
     SurfaceInteraction ray_intersect(const Ray &ray) const;
     /// Whether anything blocks the ray within (tmin, tmax).
     bool ray_test(const Ray &ray) const;
+    /// Whether nothing blocks the way from `ref` to the emitter sample `ds` (up to just short
+    /// of its point, or along its direction for an infinitely distant one).
+    bool unoccluded(const SurfaceInteraction &ref, const DirectionSample &ds) const;
 
     /// Picks an emitter, half by power and half uniformly; returns it with its probability.
     std::pair<const Emitter *, float> sample_emitter(float &u) const;
