@@ -1,8 +1,8 @@
 # Pieces that several BSDFs share: Fresnel terms, IOR tables, microfacet distributions, roughness
-# parameters, perturbed shading frames (bump and normal maps), the Phong family and Mitsuba
+# parameters, rough dielectric albedos, perturbed shading frames (bump and normal maps), the Phong family and Mitsuba
 # 0.6's energy-conservation check.
 add_library(radiant-materials STATIC common/fresnel.cpp common/ior.cpp common/microfacet.cpp
-  common/roughness.cpp common/perturbed_frame.cpp common/energy.cpp common/phong_base.cpp)
+  common/roughness.cpp common/rough_albedo.cpp common/perturbed_frame.cpp common/energy.cpp common/phong_base.cpp)
 target_link_libraries(radiant-materials PUBLIC radiant::core)
 target_include_directories(radiant-materials PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 
@@ -24,4 +24,5 @@ radiant_add_plugin(roughplastic SOURCES roughplastic.cpp LIBS radiant-materials 
 radiant_add_plugin(phong SOURCES phong.cpp LIBS radiant-materials)
 radiant_add_plugin(blinnphong SOURCES blinnphong.cpp LIBS radiant-materials)
 radiant_add_plugin(roughdiffuse SOURCES roughdiffuse.cpp LIBS radiant-materials)
-radiant_add_plugin(subsurface SOURCES subsurface.cpp subsurface_dipole.cpp LIBS radiant-materials)
+radiant_add_plugin(subsurface SOURCES subsurface.cpp subsurface_dipole.cpp subsurface_boundary.cpp
+  LIBS radiant-materials TBB::tbb)

@@ -106,8 +106,7 @@ private:
     /// widens it by 1.2 - 0.2 sqrt|cos(theta_i)| to lower the sample weights, as Mitsuba does.
     MicrofacetDistribution distribution(const SurfaceInteraction &si, bool for_sampling) const {
         MicrofacetDistribution d = m_roughness.at(si);
-        if (!for_sampling || d.sample_visible()) return d;
-        return d.scaled(1.2f - 0.2f * std::sqrt(std::abs(si.wi.z)));
+        return for_sampling ? d.for_sampling(si.wi.z) : d;
     }
 
     Roughness m_roughness;

@@ -7,6 +7,8 @@
 #include "common/fresnel.h"
 #include "common/ior.h"
 #include "common/microfacet.h"
+#include "common/rough_albedo.h"
+#include "common/roughness.h"
 #include "radiant/bsdf.h"
 #include "radiant/plugin.h"
 #include "radiant/texture.h"
@@ -17,7 +19,6 @@
 #include <array>
 #include <cmath>
 #include <optional>
-#include <vector>
 
 namespace radiant {
 
@@ -25,27 +26,6 @@ namespace {
 
 /// Number of cosines in the transmittance table (Mitsuba's resolution).
 constexpr int TableSize = 64;
-
-/// Gauss-Legendre nodes on [0, 1] and weights summing to 1, by Newton's method on P_n.
-void gauss_legendre(int n, std::vector<double> &nodes, std::vector<double> &weights) {
-    nodes.resize(n), weights.resize(n);
-    for (int i = 0; i < n; ++i) {
-        double x = std::cos(Pi * (i + 0.75) / (n + 0.5)), dp = 1;
-        for (int it = 0; it < 100; ++it) {
-            double p0 = 1, p1 = x;
-            for (int k = 2; k <= n; ++k) {
-                double p2 = ((2 * k - 1) * x * p1 - (k - 1) * p0) / k;
-                p0 = p1, p1 = p2;
-            }
-            dp = n * (x * p1 - p0) / (x * x - 1);
-            double dx = p1 / dp;
-            x -= dx;
-            if (std::abs(dx) < 1e-15) break;
-        }
-        nodes[i] = 0.5 * (x + 1);
-        weights[i] = 1 / ((1 - x * x) * dp * dp);
-    }
-}
 
 } // namespace
 
@@ -59,33 +39,13 @@ public:
         m_eta = int_ior / ext_ior;
         m_inv_eta2 = 1 / (m_eta * m_eta);
 
-        std::string dist = props.get_string("distribution", "beckmann");
-        if (dist != "beckmann" && dist != "ggx")
-            throw props.error("distribution", "distribution must be beckmann or ggx");
-        float alpha = 0.1f;
-        if (props.has("alpha")) {
-            if (props.has("alpha_u") || props.has("alpha_v"))
-                throw props.error("alpha", "give either alpha or alpha_u and alpha_v");
-            alpha = props.get_float("alpha");
-        } else if (props.has("alpha_u") || props.has("alpha_v")) {
-            alpha = props.get_float("alpha_u");
-            if (props.get_float("alpha_v") != alpha)
-                throw props.error("alpha_v", "roughplastic does not support anisotropic "
-                                             "roughness (as in Mitsuba)");
-        }
-        if (!(alpha > 0)) throw props.error("alpha", "roughness must be positive");
-        // Below 1e-4 the lobe is narrower than float directions resolve (Mitsuba's clamp).
-        auto type = dist == "ggx" ? MicrofacetDistribution::Type::GGX
-                                  : MicrofacetDistribution::Type::Beckmann;
-        alpha = std::max(alpha, 1e-4f);
-        m_distr.emplace(type, alpha, alpha, props.get_bool("sample_visible", true));
-
+        m_distr.emplace(read_isotropic_roughness(props, 0.1f, "roughplastic"));
         m_diffuse = props.get_texture("diffuse_reflectance", Color(0.5f));
         m_specular = props.get_texture("specular_reflectance", Color(1.f));
         m_nonlinear = props.get_bool("nonlinear", false);
         float d = m_diffuse->mean().mean(), s = m_specular->mean().mean();
         m_specular_weight = d + s > 0 ? s / (d + s) : 0.5f;
-        precompute(MicrofacetDistribution(type, alpha, alpha, true));
+        precompute(m_distr->visible());
         m_flags = GlossyReflection | DiffuseReflection;
     }
 
@@ -161,31 +121,9 @@ private:
     /// transmittance (refraction) or reflectance (reflection from inside). The internal
     /// reflectance is 2 * mean(R(mu) mu) over the same cosines.
     void precompute(const MicrofacetDistribution &distr) {
-        std::vector<double> coarse_x, coarse_w, fine_x, fine_w;
-        gauss_legendre(32, coarse_x, coarse_w);
-        gauss_legendre(128, fine_x, fine_w);
+        const GaussLegendre coarse(32), fine(128);
         auto integrate = [&](Vector3f wi, float eta, bool transmit) {
-            const std::vector<double> &nodes = eta > 1 ? coarse_x : fine_x;
-            const std::vector<double> &weights = eta > 1 ? coarse_w : fine_w;
-            double sum = 0;
-            for (size_t a = 0; a < nodes.size(); ++a)
-                for (size_t b = 0; b < nodes.size(); ++b) {
-                    Vector3f m = distr.sample(wi, {float(nodes[b]), float(nodes[a])});
-                    float cos_im = dot(wi, m);
-                    DielectricFresnel f = fresnel_dielectric(cos_im, eta);
-                    Vector3f wo;
-                    if (transmit) {
-                        if (f.reflectance >= 1) continue;
-                        wo = m * (cos_im * f.eta_ti + f.cos_theta_t) - wi * f.eta_ti;
-                        if (wo.z * wi.z >= 0) continue;
-                    } else {
-                        wo = m * (2 * cos_im) - wi;
-                        if (wo.z <= 0) continue;
-                    }
-                    float value = transmit ? 1 - f.reflectance : f.reflectance;
-                    sum += weights[a] * weights[b] * distr.G1(wo, m) * value;
-                }
-            return sum;
+            return rough_dielectric_albedo(distr, wi, eta, transmit, eta > 1 ? coarse : fine);
         };
         // About a million visible-normal samples (slow for Beckmann): one task per cosine,
         // summed in a fixed order.

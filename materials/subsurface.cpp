@@ -5,13 +5,23 @@
 // directional term Sw = (1 - F(cos)) / (c pi), normalised so that it reflects everything.
 // Parameters: sigma_a and sigma_s, or `material`, one of Jensen et al. 2001's measured presets
 // (reduced coefficients in mm^-1); `scale` converts to scene units; g reduces sigma_s to
-// sigma_s (1 - g); int_ior and ext_ior give the boundary.
+// sigma_s (1 - g); int_ior and ext_ior give the boundary. With `alpha` (and roughdielectric's
+// `distribution`, `sample_visible`) the boundary is rough (materials/subsurface_boundary.h):
+// its microfacet lobe reflects, 1 - R(cos) of the light enters, R the rough dielectric's
+// tabulated reflectance albedo, and the dipole's boundary moments are the rough interface's.
+// The exit term becomes Sw = (1 - R(cos)) / (c pi), the same function of the outside cosine as
+// the entry's, so that S(po, wo; pi, wi) = (1 - R(cos_o)) Sp (1 - R(cos_i)) / (c pi) stays
+// reciprocal. It is the diffuse-exit approximation: were the radiance under the boundary
+// isotropic, the rough interface would transmit it outwards in proportion to its outside-in
+// transmission (reciprocity of the microfacet BTDF), which is 1 - R up to Smith's energy loss.
 #include "common/fresnel.h"
 #include "common/ior.h"
+#include "common/roughness.h"
 #include "radiant/bssrdf.h"
 #include "radiant/plugin.h"
 #include "radiant/scene.h"
 #include "radiant/warp.h"
+#include "subsurface_boundary.h"
 #include "subsurface_dipole.h"
 
 #include <array>
@@ -43,15 +53,16 @@ const std::array<Preset, 12> Presets = {{
     {"wholemilk", {2.55f, 3.21f, 3.77f}, {0.0011f, 0.0024f, 0.014f}},
 }};
 
-/// Sw * cos at the exit point: (1 - F(cos)) cos / (c pi), sampled by cosine.
+/// Sw * cos at the exit point: T(cos) cos / (c pi), sampled by cosine, where T is the
+/// boundary's transmittance for light from outside: 1 - F smooth, 1 - R rough.
 class ExitBSDF final : public BSDF {
 public:
-    explicit ExitBSDF(float eta) : m_eta(eta) {
+    ExitBSDF(float eta, const RoughBoundary *rough) : m_eta(eta), m_rough(rough) {
         m_flags = DiffuseReflection;
         double c = 0;
         for (int i = 0, n = 4096; i < n; ++i) {
             double mu = (i + 0.5) / n;
-            c += 2 * (1 - fresnel_dielectric(float(mu), eta).reflectance) * mu / n;
+            c += 2 * transmittance(float(mu)) * mu / n;
         }
         m_c = float(c);
     }
@@ -62,11 +73,11 @@ public:
         bs.pdf = warp::square_to_cosine_hemisphere_pdf(bs.wo);
         bs.sampled_flags = DiffuseReflection;
         if (!(bs.pdf > 0)) return {bs, {}};
-        return {bs, Color(1 - fresnel_dielectric(bs.wo.z, m_eta).reflectance) / m_c};
+        return {bs, Color(transmittance(bs.wo.z)) / m_c};
     }
     Color eval(const BSDFContext &, const SurfaceInteraction &, Vector3f wo) const override {
         if (wo.z <= 0) return {};
-        return Color((1 - fresnel_dielectric(wo.z, m_eta).reflectance) * wo.z * InvPi / m_c);
+        return Color(transmittance(wo.z) * wo.z * InvPi / m_c);
     }
     float pdf(const BSDFContext &, const SurfaceInteraction &, Vector3f wo) const override {
         return wo.z > 0 ? warp::square_to_cosine_hemisphere_pdf(wo) : 0.f;
@@ -74,7 +85,13 @@ public:
     PluginKind kind() const override { return PluginKind::BSDF; }
 
 private:
+    float transmittance(float cos_theta) const {
+        return m_rough ? 1 - m_rough->reflectance(cos_theta)
+                       : 1 - fresnel_dielectric(cos_theta, m_eta).reflectance;
+    }
+
     float m_eta, m_c = 1;
+    const RoughBoundary *m_rough;
 };
 
 /// Probe axes in po's shading frame (normal first) and their probabilities.
@@ -109,31 +126,50 @@ public:
         for (int c = 0; c < 3; ++c)
             if (!(sigma_a[c] >= 0 && sigma_sp[c] >= 0) || !std::isfinite(sigma_a[c] + sigma_sp[c]))
                 throw props.error("sigma_a", "coefficients must be finite and not negative");
-        m_dipole = BetterDipole(sigma_a * scale, sigma_sp * scale, m_eta);
-        m_exit = std::make_unique<ExitBSDF>(m_eta);
-        m_flags = DeltaReflection | DeltaTransmission;
+        if (props.has("alpha") || props.has("alpha_u") || props.has("alpha_v")) {
+            m_rough = std::make_unique<RoughBoundary>(
+                read_isotropic_roughness(props, 0.1f, "subsurface"), m_eta);
+            m_dipole = BetterDipole(sigma_a * scale, sigma_sp * scale, m_rough->internal_moments());
+            m_flags = GlossyReflection | DeltaTransmission;
+        } else {
+            for (const char *name : {"distribution", "sample_visible"})
+                if (props.has(name)) throw props.error(name, "a rough boundary needs alpha");
+            m_dipole = BetterDipole(sigma_a * scale, sigma_sp * scale, m_eta);
+            m_flags = DeltaReflection | DeltaTransmission;
+        }
+        m_exit = std::make_unique<ExitBSDF>(m_eta, m_rough.get());
     }
 
-    /// The boundary: Fresnel reflection, or transmission into the interior (weight 1; the
-    /// integrator then asks the BSSRDF for the exit point). Light from inside is not modelled.
-    std::pair<BSDFSample, Color> sample(const BSDFContext &, const SurfaceInteraction &si, float u1,
-                                        Point2f) const override {
+    /// The boundary: reflection (Fresnel's mirror, or the rough lobe chosen with probability
+    /// R), or transmission into the interior (weight 1; the integrator then asks the BSSRDF for
+    /// the exit point). Light from inside is not modelled.
+    std::pair<BSDFSample, Color> sample(const BSDFContext &ctx, const SurfaceInteraction &si,
+                                        float u1, Point2f u2) const override {
         BSDFSample bs;
         if (!(si.wi.z > 0)) return {bs, {}};
         DielectricFresnel f = fresnel_dielectric(si.wi.z, m_eta);
-        if (u1 < f.reflectance) {
-            bs.wo = reflect(si.wi), bs.pdf = f.reflectance, bs.sampled_flags = DeltaReflection;
+        float r = m_rough ? m_rough->reflectance(si.wi.z) : f.reflectance;
+        if (u1 < r && m_rough) {
+            bs.wo = m_rough->sample(si.wi, u2), bs.sampled_flags = GlossyReflection;
+            bs.pdf = pdf(ctx, si, bs.wo);
+            if (!(bs.pdf > 0)) return {bs, {}};
+            return {bs, eval(ctx, si, bs.wo) / bs.pdf};
+        }
+        if (u1 < r) {
+            bs.wo = reflect(si.wi), bs.pdf = r, bs.sampled_flags = DeltaReflection;
         } else {
-            bs.wo = refract(si.wi, f.cos_theta_t, f.eta_ti), bs.pdf = 1 - f.reflectance;
+            bs.wo = refract(si.wi, f.cos_theta_t, f.eta_ti), bs.pdf = 1 - r;
             bs.sampled_flags = DeltaTransmission;
         }
         return {bs, Color(1.f)};
     }
-    Color eval(const BSDFContext &, const SurfaceInteraction &, Vector3f) const override {
-        return {};
+    Color eval(const BSDFContext &, const SurfaceInteraction &si, Vector3f wo) const override {
+        return m_rough ? Color(m_rough->eval(si.wi, wo)) : Color();
     }
-    float pdf(const BSDFContext &, const SurfaceInteraction &, Vector3f) const override {
-        return 0;
+    /// The rough lobe's density times its probability R (the rest is the delta transmission).
+    float pdf(const BSDFContext &, const SurfaceInteraction &si, Vector3f wo) const override {
+        return m_rough && si.wi.z > 0 ? m_rough->reflectance(si.wi.z) * m_rough->pdf(si.wi, wo)
+                                      : 0.f;
     }
     const BSSRDF *bssrdf() const override { return this; }
 
@@ -206,6 +242,7 @@ public:
 private:
     float m_eta;
     BetterDipole m_dipole;
+    std::unique_ptr<RoughBoundary> m_rough;
     std::unique_ptr<ExitBSDF> m_exit;
 };
 

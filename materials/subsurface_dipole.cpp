@@ -29,15 +29,19 @@ float gamma2_quantile(float u) {
 
 } // namespace
 
-BetterDipole::BetterDipole(Color sigma_a, Color sigma_sp, float eta) {
-    // Angular moments of the Fresnel reflectance seen from inside (total internal reflection
-    // included): C1 = int F mu dmu, C2 = int F mu^2 dmu over mu in [0, 1], by the midpoint rule.
-    double c1 = 0, c2 = 0;
+BoundaryMoments fresnel_moments(float eta) {
+    // The midpoint rule over the Fresnel reflectance for light from inside.
+    BoundaryMoments m;
     const int n = 4096;
     for (int i = 0; i < n; ++i) {
         double mu = (i + 0.5) / n, f = fresnel_dielectric(-float(mu), eta).reflectance;
-        c1 += f * mu / n, c2 += f * mu * mu / n;
+        m.c1 += f * mu / n, m.c2 += f * mu * mu / n;
     }
+    return m;
+}
+
+BetterDipole::BetterDipole(Color sigma_a, Color sigma_sp, const BoundaryMoments &boundary) {
+    const double c1 = boundary.c1, c2 = boundary.c2;
     m_cphi = float(0.25 * (1 - 2 * c1));
     m_ce = float(0.5 * (1 - 3 * c2));
     const float A = float((1 + 3 * c2) / (1 - 2 * c1));

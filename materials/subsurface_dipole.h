@@ -2,19 +2,33 @@
 // homogeneous, multiply scattering slab under a dielectric boundary, with Grosjean's diffusion
 // coefficient D = (2 sigma_a + sigma_s') / (3 sigma_t'^2) and the exitance taken from fluence
 // and flux together, R(r) = C_phi phi(r) + C_E E(r) (Jensen et al. 2001 use E alone with
-// D = 1 / (3 sigma_t')). The boundary moments C1, C2 are integrated from the Fresnel equations.
+// D = 1 / (3 sigma_t')). The boundary moments C1, C2 are integrated from the Fresnel equations
+// (smooth boundary) or given (subsurface's rough boundary tabulates them).
 #pragma once
 
 #include "radiant/color.h"
 
 namespace radiant {
 
+/// The boundary's angular reflectance moments seen from inside, C1 = int R mu dmu and
+/// C2 = int R mu^2 dmu over mu in [0, 1].
+struct BoundaryMoments {
+    double c1 = 0, c2 = 0;
+};
+
+/// The moments of a smooth boundary's Fresnel reflectance (total internal reflection
+/// included), for the relative IOR eta = n_inside / n_outside.
+BoundaryMoments fresnel_moments(float eta);
+
 class BetterDipole {
 public:
     BetterDipole() = default;
     /// Reduced coefficients sigma_a and sigma_s' = sigma_s (1 - g) per channel, in scene units,
-    /// and the relative IOR eta = n_inside / n_outside.
-    BetterDipole(Color sigma_a, Color sigma_s_reduced, float eta);
+    /// and the boundary's moments.
+    BetterDipole(Color sigma_a, Color sigma_s_reduced, const BoundaryMoments &boundary);
+    /// The same under a smooth boundary of relative IOR eta = n_inside / n_outside.
+    BetterDipole(Color sigma_a, Color sigma_s_reduced, float eta)
+        : BetterDipole(sigma_a, sigma_s_reduced, fresnel_moments(eta)) {}
 
     /// R(r) per unit area.
     Color profile(float r) const;

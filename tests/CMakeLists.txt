@@ -130,6 +130,7 @@ radiant_test(test_textures)
 radiant_test(test_classic)
 radiant_test(test_media)
 radiant_test(test_subsurface)
+radiant_test(test_subsurface_rough)
 radiant_test(test_radiosity)
 # The radiosity tests call the mesher, form factors and solvers directly.
 target_sources(test_radiosity PRIVATE

@@ -4,6 +4,8 @@
 
 #include "radiant/math.h"
 
+#include <cmath>
+
 namespace radiant {
 
 class MicrofacetDistribution {
@@ -27,6 +29,13 @@ public:
     float pdf(Vector3f wi, Vector3f m) const;
 
     bool sample_visible() const { return m_visible; }
+    /// The same distribution sampling visible normals.
+    MicrofacetDistribution visible() const { return {m_type, m_ax, m_ay, true}; }
+    /// The distribution that samples for incident cosine `cos_theta_i`: itself with visible
+    /// normals, otherwise widened by Walter's 1.2 - 0.2 sqrt|cos| to lower the sample weights.
+    MicrofacetDistribution for_sampling(float cos_theta_i) const {
+        return m_visible ? *this : scaled(1.2f - 0.2f * std::sqrt(std::abs(cos_theta_i)));
+    }
     /// The same distribution with both roughnesses multiplied by `s`.
     MicrofacetDistribution scaled(float s) const { return {m_type, m_ax * s, m_ay * s, m_visible}; }
 

@@ -30,4 +30,11 @@ private:
     bool m_visible = true;
 };
 
+/// The same parameters as plain numbers, for BSDFs that tabulate their interface at
+/// construction for one roughness (roughplastic, subsurface): `distribution`, `alpha` (default
+/// `default_alpha`) or equal `alpha_u` and `alpha_v` (`who` is named in the error for
+/// anisotropic ones), clamped to 1e-4, and `sample_visible`.
+MicrofacetDistribution read_isotropic_roughness(const Properties &props, float default_alpha,
+                                                const char *who);
+
 } // namespace radiant

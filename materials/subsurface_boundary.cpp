@@ -1,0 +1,97 @@
+#include "subsurface_boundary.h"
+
+#include "common/fresnel.h"
+#include "common/rough_albedo.h"
+
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace radiant {
+
+namespace {
+
+/// Gauss-Legendre nodes per side of the visible-normal square: into a denser medium the
+/// integrand is smooth; into a lighter one total internal reflection cuts it (roughplastic's
+/// rule).
+constexpr int CoarseNodes = 32, FineNodes = 128;
+/// Gauss-Legendre nodes in cos(theta) for the internal moments, per side of the critical cosine.
+constexpr int MomentNodes = 24;
+
+Vector3f direction(float mu) {
+    mu = std::max(mu, 1e-6f);
+    return {std::sqrt(1 - mu * mu), 0, mu};
+}
+
+} // namespace
+
+RoughBoundary::RoughBoundary(const MicrofacetDistribution &distr, float eta)
+    : m_distr(distr), m_eta(eta), m_reflectance(TableSize) {
+    const GaussLegendre coarse(CoarseNodes), fine(FineNodes), mu_rule(MomentNodes);
+    MicrofacetDistribution visible = distr.visible();
+    // Internal moments int R mu^k dmu over [0, mu_c] and [mu_c, 1], mu_c the critical cosine
+    // seen from inside (0 when the inside is the lighter medium), where R has its kink.
+    float eta_in = 1 / eta, mu_c = eta_in < 1 ? std::sqrt(1 - eta_in * eta_in) : 0;
+    std::vector<float> mus;
+    std::vector<double> ws;
+    for (int side = 0; side < 2; ++side) {
+        double lo = side == 0 ? 0 : mu_c, hi = side == 0 ? mu_c : 1;
+        for (int i = 0; i < MomentNodes && hi > lo; ++i) {
+            mus.push_back(float(lo + (hi - lo) * mu_rule.nodes[i]));
+            ws.push_back((hi - lo) * mu_rule.weights[i]);
+        }
+    }
+    std::vector<double> internal(mus.size());
+    // One task per cosine, summed below in a fixed order (deterministic).
+    int n_out = TableSize, n = n_out + int(mus.size());
+    tbb::parallel_for(0, n, [&](int i) {
+        if (i < n_out) {
+            Vector3f wi = direction(float(i) / (TableSize - 1));
+            m_reflectance[i] =
+                float(rough_dielectric_albedo(visible, wi, eta, false, eta > 1 ? coarse : fine));
+        } else {
+            Vector3f wi = direction(mus[i - n_out]);
+            internal[i - n_out] =
+                rough_dielectric_albedo(visible, wi, eta_in, false, eta_in > 1 ? coarse : fine);
+        }
+    });
+    for (size_t i = 0; i < mus.size(); ++i) {
+        m_internal.c1 += ws[i] * internal[i] * mus[i];
+        m_internal.c2 += ws[i] * internal[i] * mus[i] * mus[i];
+    }
+}
+
+float RoughBoundary::reflectance(float cos_theta) const {
+    float x = std::clamp(cos_theta, 0.f, 1.f) * (TableSize - 1);
+    int i = std::min(int(x), TableSize - 2);
+    float w = x - float(i);
+    return (1 - w) * m_reflectance[i] + w * m_reflectance[i + 1];
+}
+
+float RoughBoundary::eval(Vector3f wi, Vector3f wo) const {
+    if (!(wi.z > 0 && wo.z > 0)) return 0;
+    Vector3f m = normalize(wi + wo);
+    float d = m_distr.D(m);
+    if (!(d > 0)) return 0;
+    float f = fresnel_dielectric(dot(wi, m), m_eta).reflectance;
+    return f * d * m_distr.G(wi, wo, m) / (4 * wi.z);
+}
+
+float RoughBoundary::pdf(Vector3f wi, Vector3f wo) const {
+    if (!(wi.z > 0 && wo.z > 0)) return 0;
+    Vector3f m = normalize(wi + wo);
+    float dwo = dot(wo, m);
+    if (!(dwo > 0)) return 0;
+    return m_distr.for_sampling(wi.z).pdf(wi, m) / (4 * dwo);
+}
+
+Vector3f RoughBoundary::sample(Vector3f wi, Point2f u) const {
+    Vector3f m = m_distr.for_sampling(wi.z).sample(wi, u);
+    // Without visible normals m may face away from wi: its mirror direction's half vector is
+    // then -m, which pdf() cannot account for.
+    if (!(dot(wi, m) > 0)) return {0, 0, -1};
+    return reflect(wi, m);
+}
+
+} // namespace radiant

@@ -1,0 +1,223 @@
+// Subsurface's rough boundary (`alpha` given): its tabulated reflectance albedo agrees with a
+// Monte Carlo integral of `roughdielectric` (and the same table 5% off is rejected), the entry
+// BSDF passes the chi-square, weight, energy and bad-value checks, the exit term reflects
+// everything, the smallest alpha matches the smooth boundary, grazing light stays finite, and
+// the parameter errors.
+#include "common.h"
+#include "radiant/bssrdf.h"
+#include "radiant/error.h"
+#include "stat/bsdf_checks.h"
+
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+#include <random>
+
+using namespace radiant;
+
+namespace {
+
+/// Boundaries of the tests: the validation's (Beckmann 0.3), GGX, a rough GGX into a denser
+/// medium, and a narrow Beckmann lobe sampled without visible normals.
+const char *const Boundaries[] = {
+    R"(<float name="alpha" value="0.3"/>)",
+    R"(<float name="alpha" value="0.3"/><string name="distribution" value="ggx"/>)",
+    R"(<float name="alpha" value="0.8"/><string name="distribution" value="ggx"/><float name="int_ior" value="1.5"/>)",
+    R"(<float name="alpha" value="0.05"/><boolean name="sample_visible" value="false"/>)",
+};
+
+std::shared_ptr<BSDF> subsurface(const std::string &boundary) {
+    return test::make_bsdf("subsurface", R"(<string name="material" value="skin1"/>)" + boundary);
+}
+
+/// The entry BSDF's table R(cos): it enters (transmits) with probability 1 - R.
+float table_reflectance(const BSDF &b, float cos_theta) {
+    auto [bs, w] = b.sample({}, test::local_interaction(cos_theta), 1 - 0x1p-24f, {0.5f, 0.5f});
+    EXPECT_TRUE(bs.sampled_flags & DeltaTransmission);
+    return 1 - bs.pdf;
+}
+
+struct Estimate {
+    double mean, se;
+};
+
+/// roughdielectric's reflectance albedo at `cos_theta`: the mean weight of its reflections.
+Estimate roughdielectric_reflectance(const BSDF &rd, float cos_theta, int n) {
+    std::mt19937_64 rng(5);
+    auto u = [&] { return float(rng() >> 40) * 0x1p-24f; };
+    SurfaceInteraction si = test::local_interaction(cos_theta);
+    double s = 0, s2 = 0;
+    for (int i = 0; i < n; ++i) {
+        auto [bs, w] = rd.sample({}, si, u(), {u(), u()});
+        double v = (bs.sampled_flags & GlossyReflection) ? w.g : 0;
+        s += v, s2 += v * v;
+    }
+    double m = s / n;
+    return {m, std::sqrt(std::max(s2 / n - m * m, 0.0) / n)};
+}
+
+/// Whether a table agrees with the estimates at every cosine: within 4 standard errors and 1%
+/// (the table's quadrature and interpolation error is under 0.8%).
+bool table_agrees(const std::function<float(float)> &table, const std::vector<float> &cosines,
+                  const std::vector<Estimate> &mc, std::string *msg) {
+    for (size_t i = 0; i < cosines.size(); ++i) {
+        float r = table(cosines[i]);
+        if (!(std::abs(r - mc[i].mean) <= 4 * mc[i].se + 0.01 * mc[i].mean)) {
+            *msg = fmt::format("cos {}: table {} against {} +- {}", cosines[i], r, mc[i].mean,
+                               mc[i].se);
+            return false;
+        }
+    }
+    return true;
+}
+
+} // namespace
+
+TEST(SubsurfaceRough, TableMatchesMonteCarloOfRoughdielectricAndFivePercentOffFails) {
+    const std::vector<float> cosines = test::test_cosines();
+    for (const char *boundary : Boundaries) {
+        SCOPED_TRACE(boundary);
+        auto b = subsurface(boundary);
+        std::string ior = std::string(boundary).find("int_ior") == std::string::npos
+                              ? R"(<float name="int_ior" value="1.33"/>)"
+                              : "";
+        auto rd = test::make_bsdf("roughdielectric", boundary + ior);
+        std::vector<Estimate> mc;
+        for (float c : cosines) mc.push_back(roughdielectric_reflectance(*rd, c, 1 << 18));
+        std::string msg;
+        auto table = [&](float c) { return table_reflectance(*b, c); };
+        EXPECT_TRUE(table_agrees(table, cosines, mc, &msg)) << msg;
+        auto high = [&](float c) { return 1.05f * table_reflectance(*b, c); };
+        auto low = [&](float c) { return 0.95f * table_reflectance(*b, c); };
+        EXPECT_FALSE(table_agrees(high, cosines, mc, &msg));
+        EXPECT_FALSE(table_agrees(low, cosines, mc, &msg));
+    }
+}
+
+TEST(SubsurfaceRough, EntryAndExitPassTheBSDFChecks) {
+    const std::vector<float> cosines = test::test_cosines();
+    const double alpha = test::sidak(0.01, int(std::size(Boundaries) * cosines.size()));
+    test::SphereChi2Config cfg;
+    cfg.sample_count = 100000;
+    const BSDFContext ctx;
+    for (const char *boundary : Boundaries) {
+        auto b = subsurface(boundary);
+        EXPECT_TRUE(b->flags() & GlossyReflection);
+        for (float c : cosines) {
+            SCOPED_TRACE(fmt::format("{} cos {}", boundary, c));
+            SurfaceInteraction si = test::local_interaction(c, 0.7f);
+            // Near the horizon the lobe needs a finer grid to integrate its pdf (roughplastic's).
+            cfg.sub_grid = c < 0.1f ? 64 : 12;
+            test::BSDFChi2Check check = test::check_sampling(*b, si, cfg);
+            EXPECT_TRUE(check.chi2.passes(alpha)) << check.chi2.message;
+            EXPECT_EQ(check.weight_mismatches + check.bad_values, 0) << check.first_problem;
+            // The lobe's pdf integrates to at most its probability R (the rest enters).
+            EXPECT_LE(check.chi2.pdf_integral, table_reflectance(*b, c) + 2e-3);
+            // A pdf without the reflection's Jacobian 1 / (4 wo.m) must fail the same test.
+            auto wrong = [&](Vector3f wo) {
+                Vector3f m = normalize(si.wi + wo);
+                return b->pdf(ctx, si, wo) * 4 * std::max(dot(wo, m), 0.f);
+            };
+            EXPECT_FALSE(test::check_sampling(*b, si, cfg, wrong).chi2.passes(alpha));
+            // Energy: the lobe's reflectance plus the probability 1 - R of entering (weight 1)
+            // is 1 up to the table's error, never more.
+            int bad = 0;
+            Color a = test::directional_albedo(*b, si, 100000, bad);
+            EXPECT_EQ(bad, 0);
+            EXPECT_LE(a.g, 1.005f);
+            EXPECT_GE(a.g, 0.98f);
+        }
+        EXPECT_EQ(test::find_bad_values(*b), "") << boundary;
+        // The exit term T cos / (c pi) reflects everything and is sampled as its pdf says.
+        const BSDF &exit = b->bssrdf()->exit_bsdf();
+        for (float c : {0.9f, 0.3f}) {
+            int bad = 0;
+            SurfaceInteraction si = test::local_interaction(c);
+            EXPECT_NEAR(test::directional_albedo(exit, si, 200000, bad).g, 1, 5e-3) << boundary;
+            EXPECT_EQ(bad, 0);
+            test::SphereChi2Config ecfg;
+            auto check = test::check_sampling(exit, si, ecfg);
+            EXPECT_TRUE(check.chi2.passes(0.01)) << check.chi2.message;
+            EXPECT_EQ(check.weight_mismatches + check.bad_values, 0) << check.first_problem;
+        }
+        EXPECT_EQ(test::find_bad_values(exit), "") << boundary;
+    }
+}
+
+// At the smallest alpha (1e-4, the clamp) the rough boundary is the smooth one: the same
+// entering probability 1 - F, exit term, total reflectance, and (up to noise) the same image.
+TEST(SubsurfaceRough, SmallestAlphaMatchesTheSmoothBoundary) {
+    auto smooth = subsurface("");
+    auto rough = subsurface(R"(<float name="alpha" value="1e-4"/>)");
+    for (float c : {1.f, 0.8f, 0.5f, 0.3f, 0.15f, 0.05f, 0.01f})
+        EXPECT_NEAR(table_reflectance(*rough, c), table_reflectance(*smooth, c), 1e-3) << c;
+    const BSSRDF &s = *smooth->bssrdf(), &r = *rough->bssrdf();
+    for (int k = 0; k < 3; ++k)
+        EXPECT_NEAR(r.total_reflectance()[k], s.total_reflectance()[k],
+                    2e-3 * s.total_reflectance()[k]);
+    SurfaceInteraction si = test::local_interaction(1);
+    for (float c : {0.95f, 0.6f, 0.3f, 0.1f}) {
+        Vector3f wo(std::sqrt(1 - c * c), 0, c);
+        float fs = s.exit_bsdf().eval({}, si, wo).g, fr = r.exit_bsdf().eval({}, si, wo).g;
+        EXPECT_NEAR(fr, fs, 3e-3 * fs) << c;
+    }
+    // A sphere under a sky and a sun, 16x16 pixels at 256 spp: the mean agrees within 4
+    // standard errors of the pixels' spread.
+    auto render = [](const std::string &boundary) {
+        return test::render_string(test::scene_xml(
+            R"(<shape type="sphere"><float name="radius" value="0.8"/><bsdf type="subsurface">
+                <string name="material" value="skin1"/><float name="scale" value="10"/>)" +
+                boundary + R"(</bsdf></shape>
+            <emitter type="constant"><rgb name="radiance" value="0.3"/></emitter>
+            <emitter type="directional"><vector name="direction" value="-1, -1, -1"/>
+                <rgb name="irradiance" value="2"/></emitter>)",
+            16, 256));
+    };
+    Image a = render(""), b = render(R"(<float name="alpha" value="1e-4"/>)");
+    double ma = 0, mb = 0, var = 0;
+    size_t n = a.data.size();
+    for (size_t i = 0; i < n; ++i) ma += a.data[i] / n, mb += b.data[i] / n;
+    for (size_t i = 0; i < n; ++i) var += (a.data[i] - b.data[i]) * (a.data[i] - b.data[i]) / n;
+    EXPECT_NEAR(ma, mb, 4 * std::sqrt(var / n) + 1e-3 * ma);
+}
+
+// Light and view at grazing angles on a rough and a smooth flat boundary: no NaN, Inf or
+// negative value.
+TEST(SubsurfaceRough, GrazingLightStaysFinite) {
+    for (const char *boundary :
+         {"", R"(<float name="alpha" value="1e-4"/>)",
+          R"(<float name="alpha" value="1"/><string name="distribution" value="ggx"/>)"}) {
+        Image img = test::render_string(
+            test::scene_xml(std::string(R"(<shape type="rectangle"><transform name="to_world">
+                <rotate x="1" angle="-89.9"/><scale value="10"/></transform>
+                <bsdf type="subsurface"><string name="material" value="marble"/>)") +
+                                boundary + R"(</bsdf></shape>
+            <emitter type="directional"><vector name="direction" value="1, -0.001, 0"/>
+                <rgb name="irradiance" value="100"/></emitter>)",
+                            8, 64));
+        for (float v : img.data) EXPECT_TRUE(std::isfinite(v) && v >= 0) << boundary;
+    }
+}
+
+TEST(SubsurfaceRough, InvalidParameters) {
+    EXPECT_NO_THROW(
+        subsurface(R"(<float name="alpha_u" value="0.2"/><float name="alpha_v" value="0.2"/>)"));
+    // The tables are integrated for one isotropic, plain alpha (as roughplastic's).
+    EXPECT_THROW(
+        subsurface(R"(<float name="alpha_u" value="0.1"/><float name="alpha_v" value="0.2"/>)"),
+        Error);
+    EXPECT_THROW(subsurface(R"(<float name="alpha" value="0"/>)"), Error);
+    EXPECT_THROW(
+        subsurface(R"(<float name="alpha" value="0.1"/><float name="alpha_u" value="0.1"/>)"),
+        Error);
+    EXPECT_THROW(
+        subsurface(
+            R"(<float name="alpha" value="0.1"/><string name="distribution" value="phong"/>)"),
+        Error);
+    EXPECT_THROW(subsurface(R"(<texture type="checkerboard" name="alpha"/>)"), Error);
+    // Without alpha the boundary is smooth, and the microfacet parameters are mistakes.
+    EXPECT_THROW(subsurface(R"(<string name="distribution" value="ggx"/>)"), Error);
+    EXPECT_THROW(subsurface(R"(<boolean name="sample_visible" value="false"/>)"), Error);
+}
