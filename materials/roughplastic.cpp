@@ -123,7 +123,8 @@ private:
     void precompute(const MicrofacetDistribution &distr) {
         const GaussLegendre coarse(32), fine(128);
         auto integrate = [&](Vector3f wi, float eta, bool transmit) {
-            return rough_dielectric_albedo(distr, wi, eta, transmit, eta > 1 ? coarse : fine);
+            RoughAlbedo a = rough_dielectric_albedo(distr, wi, eta, eta > 1 ? coarse : fine);
+            return transmit ? a.transmit : a.reflect;
         };
         // About a million visible-normal samples (slow for Beckmann): one task per cosine,
         // summed in a fixed order.

@@ -7,13 +7,14 @@
 // (reduced coefficients in mm^-1); `scale` converts to scene units; g reduces sigma_s to
 // sigma_s (1 - g); int_ior and ext_ior give the boundary. With `alpha` (and roughdielectric's
 // `distribution`, `sample_visible`) the boundary is rough (materials/subsurface_boundary.h):
-// its microfacet lobe reflects, 1 - R(cos) of the light enters, R the rough dielectric's
-// tabulated reflectance albedo, and the dipole's boundary moments are the rough interface's.
-// The exit term becomes Sw = (1 - R(cos)) / (c pi), the same function of the outside cosine as
-// the entry's, so that S(po, wo; pi, wi) = (1 - R(cos_o)) Sp (1 - R(cos_i)) / (c pi) stays
-// reciprocal. It is the diffuse-exit approximation: were the radiance under the boundary
-// isotropic, the rough interface would transmit it outwards in proportion to its outside-in
-// transmission (reciprocity of the microfacet BTDF), which is 1 - R up to Smith's energy loss.
+// its microfacet lobe reflects, T(cos) of the light enters, R and T the rough dielectric's
+// reflectance and transmittance albedos tabulated at construction, and the dipole's boundary
+// moments are the rough interface's seen from inside. The exit term becomes Sw = T(cos) /
+// (c pi), the same function of the outside cosine as the entry's, so that S(po, wo; pi, wi) =
+// T(cos_o) Sp T(cos_i) / (c pi) stays reciprocal. That is the diffuse-exit approximation: were
+// the radiance under the boundary isotropic, the rough interface would transmit it outwards in
+// proportion to T at the outgoing direction (reciprocity of the microfacet BTDF; the total
+// leaving is the dipole's, whose exitance weights are the inside transmittance's moments).
 #include "common/fresnel.h"
 #include "common/ior.h"
 #include "common/roughness.h"
@@ -54,7 +55,7 @@ const std::array<Preset, 12> Presets = {{
 }};
 
 /// Sw * cos at the exit point: T(cos) cos / (c pi), sampled by cosine, where T is the
-/// boundary's transmittance for light from outside: 1 - F smooth, 1 - R rough.
+/// boundary's transmittance for light from outside: 1 - F smooth, the tabulated T rough.
 class ExitBSDF final : public BSDF {
 public:
     ExitBSDF(float eta, const RoughBoundary *rough) : m_eta(eta), m_rough(rough) {
@@ -86,7 +87,7 @@ public:
 
 private:
     float transmittance(float cos_theta) const {
-        return m_rough ? 1 - m_rough->reflectance(cos_theta)
+        return m_rough ? m_rough->transmittance(cos_theta)
                        : 1 - fresnel_dielectric(cos_theta, m_eta).reflectance;
     }
 
@@ -141,8 +142,8 @@ public:
     }
 
     /// The boundary: reflection (Fresnel's mirror, or the rough lobe chosen with probability
-    /// R), or transmission into the interior (weight 1; the integrator then asks the BSSRDF for
-    /// the exit point). Light from inside is not modelled.
+    /// R), or transmission into the interior (the integrator then asks the BSSRDF for the exit
+    /// point). Light from inside is not modelled.
     std::pair<BSDFSample, Color> sample(const BSDFContext &ctx, const SurfaceInteraction &si,
                                         float u1, Point2f u2) const override {
         BSDFSample bs;
@@ -157,11 +158,12 @@ public:
         }
         if (u1 < r) {
             bs.wo = reflect(si.wi), bs.pdf = r, bs.sampled_flags = DeltaReflection;
-        } else {
-            bs.wo = refract(si.wi, f.cos_theta_t, f.eta_ti), bs.pdf = 1 - r;
-            bs.sampled_flags = DeltaTransmission;
+            return {bs, Color(1.f)};
         }
-        return {bs, Color(1.f)};
+        bs.wo = refract(si.wi, f.cos_theta_t, f.eta_ti), bs.pdf = 1 - r;
+        bs.sampled_flags = DeltaTransmission;
+        // Rough: what neither reflects nor transmits is lost, hence T / (1 - R) < 1.
+        return {bs, Color(m_rough ? m_rough->transmittance(si.wi.z) / bs.pdf : 1.f)};
     }
     Color eval(const BSDFContext &, const SurfaceInteraction &si, Vector3f wo) const override {
         return m_rough ? Color(m_rough->eval(si.wi, wo)) : Color();

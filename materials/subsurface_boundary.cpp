@@ -27,11 +27,11 @@ Vector3f direction(float mu) {
 } // namespace
 
 RoughBoundary::RoughBoundary(const MicrofacetDistribution &distr, float eta)
-    : m_distr(distr), m_eta(eta), m_reflectance(TableSize) {
+    : m_distr(distr), m_eta(eta), m_reflectance(TableSize), m_transmittance(TableSize) {
     const GaussLegendre coarse(CoarseNodes), fine(FineNodes), mu_rule(MomentNodes);
     MicrofacetDistribution visible = distr.visible();
-    // Internal moments int R mu^k dmu over [0, mu_c] and [mu_c, 1], mu_c the critical cosine
-    // seen from inside (0 when the inside is the lighter medium), where R has its kink.
+    // Internal moments over [0, mu_c] and [mu_c, 1], mu_c the critical cosine seen from inside
+    // (0 when the inside is the lighter medium), where R and T have their kink.
     float eta_in = 1 / eta, mu_c = eta_in < 1 ? std::sqrt(1 - eta_in * eta_in) : 0;
     std::vector<float> mus;
     std::vector<double> ws;
@@ -42,31 +42,34 @@ RoughBoundary::RoughBoundary(const MicrofacetDistribution &distr, float eta)
             ws.push_back((hi - lo) * mu_rule.weights[i]);
         }
     }
-    std::vector<double> internal(mus.size());
+    std::vector<RoughAlbedo> internal(mus.size());
     // One task per cosine, summed below in a fixed order (deterministic).
     int n_out = TableSize, n = n_out + int(mus.size());
     tbb::parallel_for(0, n, [&](int i) {
         if (i < n_out) {
             Vector3f wi = direction(float(i) / (TableSize - 1));
-            m_reflectance[i] =
-                float(rough_dielectric_albedo(visible, wi, eta, false, eta > 1 ? coarse : fine));
+            RoughAlbedo a = rough_dielectric_albedo(visible, wi, eta, eta > 1 ? coarse : fine);
+            m_reflectance[i] = float(a.reflect), m_transmittance[i] = float(a.transmit);
         } else {
             Vector3f wi = direction(mus[i - n_out]);
             internal[i - n_out] =
-                rough_dielectric_albedo(visible, wi, eta_in, false, eta_in > 1 ? coarse : fine);
+                rough_dielectric_albedo(visible, wi, eta_in, eta_in > 1 ? coarse : fine);
         }
     });
+    double t1 = 0, t2 = 0;
     for (size_t i = 0; i < mus.size(); ++i) {
-        m_internal.c1 += ws[i] * internal[i] * mus[i];
-        m_internal.c2 += ws[i] * internal[i] * mus[i] * mus[i];
+        double w1 = ws[i] * mus[i], w2 = w1 * mus[i];
+        m_internal.c1 += w1 * internal[i].reflect, m_internal.c2 += w2 * internal[i].reflect;
+        t1 += w1 * internal[i].transmit, t2 += w2 * internal[i].transmit;
     }
+    m_internal.c_phi = t1 / 2, m_internal.c_e = 1.5 * t2;
 }
 
-float RoughBoundary::reflectance(float cos_theta) const {
+float RoughBoundary::lookup(const std::vector<float> &table, float cos_theta) {
     float x = std::clamp(cos_theta, 0.f, 1.f) * (TableSize - 1);
     int i = std::min(int(x), TableSize - 2);
     float w = x - float(i);
-    return (1 - w) * m_reflectance[i] + w * m_reflectance[i + 1];
+    return (1 - w) * table[i] + w * table[i + 1];
 }
 
 float RoughBoundary::eval(Vector3f wi, Vector3f wo) const {

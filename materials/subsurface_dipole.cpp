@@ -37,13 +37,14 @@ BoundaryMoments fresnel_moments(float eta) {
         double mu = (i + 0.5) / n, f = fresnel_dielectric(-float(mu), eta).reflectance;
         m.c1 += f * mu / n, m.c2 += f * mu * mu / n;
     }
+    m.c_phi = 0.25 * (1 - 2 * m.c1), m.c_e = 0.5 * (1 - 3 * m.c2);
     return m;
 }
 
 BetterDipole::BetterDipole(Color sigma_a, Color sigma_sp, const BoundaryMoments &boundary) {
     const double c1 = boundary.c1, c2 = boundary.c2;
-    m_cphi = float(0.25 * (1 - 2 * c1));
-    m_ce = float(0.5 * (1 - 3 * c2));
+    m_cphi = float(boundary.c_phi);
+    m_ce = float(boundary.c_e);
     const float A = float((1 + 3 * c2) / (1 - 2 * c1));
     for (int c = 0; c < 3; ++c) {
         float st = sigma_a[c] + sigma_sp[c];

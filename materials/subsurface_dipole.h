@@ -10,10 +10,12 @@
 
 namespace radiant {
 
-/// The boundary's angular reflectance moments seen from inside, C1 = int R mu dmu and
-/// C2 = int R mu^2 dmu over mu in [0, 1].
+/// The boundary's angular moments seen from inside, over mu in [0, 1]: of its reflectance,
+/// C1 = int R mu dmu and C2 = int R mu^2 dmu (the boundary condition), and of its
+/// transmittance, as the exitance's weights of fluence and flux, C_phi = (1/2) int T mu dmu and
+/// C_E = (3/2) int T mu^2 dmu (with T = 1 - R: (1 - 2 C1) / 4 and (1 - 3 C2) / 2).
 struct BoundaryMoments {
-    double c1 = 0, c2 = 0;
+    double c1 = 0, c2 = 0, c_phi = 0, c_e = 0;
 };
 
 /// The moments of a smooth boundary's Fresnel reflectance (total internal reflection

@@ -2,8 +2,9 @@
 // diffuse reflectance R_d within 1% over the albedo range (and a profile 5% off fails the same
 // check), the exit-point sampling is an unbiased estimator of that integral on a flat surface,
 // the presets and parameter checks, the hard cases (a thin slab, albedo 0.999, a very short
-// mean free path, sigma_s = 0 in one channel, an object smaller than the mean free path)
-// without NaN, Inf or negative values, and a white furnace bound.
+// mean free path, sigma_s = 0 in one channel, an object smaller than the mean free path; with
+// smooth and rough boundaries) without NaN, Inf or negative values, and a white furnace bound.
+// The rough boundary's own checks are in tests/test_subsurface_rough.cpp.
 #include "common.h"
 #include "radiant/bssrdf.h"
 #include "radiant/plugin.h"
@@ -177,7 +178,7 @@ TEST(Subsurface, PresetsParametersAndTheExitTerm) {
 }
 
 // The hard cases render without NaN, Inf or negative values, with path, and the furnace bound:
-// under a uniform sky of 1 nothing may exceed 1 (up to noise).
+// under a uniform sky of 1 nothing may exceed 1 (up to noise), with smooth and rough boundaries.
 TEST(Subsurface, HardCasesStayFiniteAndNonNegative) {
     const std::string cases[] = {
         // Albedo 0.999.
@@ -187,7 +188,18 @@ TEST(Subsurface, HardCasesStayFiniteAndNonNegative) {
         // No scattering in one channel.
         R"(<rgb name="sigma_a" value="0.1"/><rgb name="sigma_s" value="1, 0, 1"/>)",
         // An object smaller than the mean free path (sphere radius 0.5, mfp 100).
-        R"(<rgb name="sigma_a" value="0.001"/><rgb name="sigma_s" value="0.01"/>)"};
+        R"(<rgb name="sigma_a" value="0.001"/><rgb name="sigma_s" value="0.01"/>)",
+        // The same with rough boundaries: alpha at its minimum, a very rough GGX sampled
+        // without visible normals, and the validation's Beckmann 0.3.
+        R"(<rgb name="sigma_a" value="0.001"/><rgb name="sigma_s" value="0.999"/>
+           <float name="alpha" value="1e-4"/>)",
+        R"(<rgb name="sigma_a" value="10"/><rgb name="sigma_s" value="10000"/>
+           <float name="alpha" value="1"/><string name="distribution" value="ggx"/>
+           <boolean name="sample_visible" value="false"/>)",
+        R"(<rgb name="sigma_a" value="0.1"/><rgb name="sigma_s" value="1, 0, 1"/>
+           <float name="alpha" value="0.3"/>)",
+        R"(<rgb name="sigma_a" value="0.001"/><rgb name="sigma_s" value="0.01"/>
+           <float name="alpha" value="0.3"/>)"};
     for (const std::string &params : cases) {
         Image img = test::render_string(test::scene_xml(
             R"(<shape type="sphere"><float name="radius" value="0.5"/><bsdf type="subsurface">)" +

@@ -1,8 +1,9 @@
-// Subsurface's rough boundary (`alpha` given): its tabulated reflectance albedo agrees with a
-// Monte Carlo integral of `roughdielectric` (and the same table 5% off is rejected), the entry
-// BSDF passes the chi-square, weight, energy and bad-value checks, the exit term reflects
-// everything, the smallest alpha matches the smooth boundary, grazing light stays finite, and
-// the parameter errors.
+// Subsurface's rough boundary (`alpha` given): its tabulated reflectance and transmittance
+// albedos agree with a Monte Carlo integral of `roughdielectric` (and the same tables 5% off
+// are rejected), the entry BSDF passes the chi-square, weight, energy and bad-value checks,
+// the exit term reflects everything, the smallest alpha matches the smooth boundary, grazing
+// light stays finite, and the parameter errors. (tests/test_subsurface.cpp's hard cases
+// include rough boundaries too.)
 #include "common.h"
 #include "radiant/bssrdf.h"
 #include "radiant/error.h"
@@ -32,30 +33,43 @@ std::shared_ptr<BSDF> subsurface(const std::string &boundary) {
     return test::make_bsdf("subsurface", R"(<string name="material" value="skin1"/>)" + boundary);
 }
 
-/// The entry BSDF's table R(cos): it enters (transmits) with probability 1 - R.
-float table_reflectance(const BSDF &b, float cos_theta) {
+struct Albedo {
+    float reflect, transmit;
+};
+
+/// The entry BSDF's tables R(cos) and T(cos): it enters with probability 1 - R and weight
+/// T / (1 - R).
+Albedo tables(const BSDF &b, float cos_theta) {
     auto [bs, w] = b.sample({}, test::local_interaction(cos_theta), 1 - 0x1p-24f, {0.5f, 0.5f});
     EXPECT_TRUE(bs.sampled_flags & DeltaTransmission);
-    return 1 - bs.pdf;
+    return {1 - bs.pdf, w.g * bs.pdf};
 }
 
 struct Estimate {
     double mean, se;
 };
 
-/// roughdielectric's reflectance albedo at `cos_theta`: the mean weight of its reflections.
-Estimate roughdielectric_reflectance(const BSDF &rd, float cos_theta, int n) {
+/// roughdielectric's reflectance and transmittance albedos at `cos_theta`: the mean weights of
+/// its reflections and transmissions, in importance mode (energy, without the radiance's
+/// 1 / eta^2).
+std::pair<Estimate, Estimate> roughdielectric_albedos(const BSDF &rd, float cos_theta, int n) {
     std::mt19937_64 rng(5);
     auto u = [&] { return float(rng() >> 40) * 0x1p-24f; };
     SurfaceInteraction si = test::local_interaction(cos_theta);
-    double s = 0, s2 = 0;
+    BSDFContext ctx;
+    ctx.mode = TransportMode::Importance;
+    double s[2] = {0, 0}, s2[2] = {0, 0};
     for (int i = 0; i < n; ++i) {
-        auto [bs, w] = rd.sample({}, si, u(), {u(), u()});
-        double v = (bs.sampled_flags & GlossyReflection) ? w.g : 0;
-        s += v, s2 += v * v;
+        auto [bs, w] = rd.sample(ctx, si, u(), {u(), u()});
+        int k = (bs.sampled_flags & GlossyReflection) ? 0 : 1;
+        s[k] += w.g, s2[k] += double(w.g) * w.g;
     }
-    double m = s / n;
-    return {m, std::sqrt(std::max(s2 / n - m * m, 0.0) / n)};
+    Estimate e[2];
+    for (int k = 0; k < 2; ++k) {
+        double m = s[k] / n;
+        e[k] = {m, std::sqrt(std::max(s2[k] / n - m * m, 0.0) / n)};
+    }
+    return {e[0], e[1]};
 }
 
 /// Whether a table agrees with the estimates at every cosine: within 4 standard errors and 1%
@@ -75,7 +89,7 @@ bool table_agrees(const std::function<float(float)> &table, const std::vector<fl
 
 } // namespace
 
-TEST(SubsurfaceRough, TableMatchesMonteCarloOfRoughdielectricAndFivePercentOffFails) {
+TEST(SubsurfaceRough, TablesMatchMonteCarloOfRoughdielectricAndFivePercentOffFails) {
     const std::vector<float> cosines = test::test_cosines();
     for (const char *boundary : Boundaries) {
         SCOPED_TRACE(boundary);
@@ -84,15 +98,24 @@ TEST(SubsurfaceRough, TableMatchesMonteCarloOfRoughdielectricAndFivePercentOffFa
                               ? R"(<float name="int_ior" value="1.33"/>)"
                               : "";
         auto rd = test::make_bsdf("roughdielectric", boundary + ior);
-        std::vector<Estimate> mc;
-        for (float c : cosines) mc.push_back(roughdielectric_reflectance(*rd, c, 1 << 18));
+        std::vector<Estimate> mc_r, mc_t;
+        for (float c : cosines) {
+            auto [r, t] = roughdielectric_albedos(*rd, c, 1 << 18);
+            mc_r.push_back(r), mc_t.push_back(t);
+        }
         std::string msg;
-        auto table = [&](float c) { return table_reflectance(*b, c); };
-        EXPECT_TRUE(table_agrees(table, cosines, mc, &msg)) << msg;
-        auto high = [&](float c) { return 1.05f * table_reflectance(*b, c); };
-        auto low = [&](float c) { return 0.95f * table_reflectance(*b, c); };
-        EXPECT_FALSE(table_agrees(high, cosines, mc, &msg));
-        EXPECT_FALSE(table_agrees(low, cosines, mc, &msg));
+        for (int k = 0; k < 2; ++k) {
+            const std::vector<Estimate> &mc = k == 0 ? mc_r : mc_t;
+            auto table = [&](float c) {
+                Albedo a = tables(*b, c);
+                return k == 0 ? a.reflect : a.transmit;
+            };
+            EXPECT_TRUE(table_agrees(table, cosines, mc, &msg)) << k << ": " << msg;
+            auto high = [&](float c) { return 1.05f * table(c); };
+            auto low = [&](float c) { return 0.95f * table(c); };
+            EXPECT_FALSE(table_agrees(high, cosines, mc, &msg)) << k;
+            EXPECT_FALSE(table_agrees(low, cosines, mc, &msg)) << k;
+        }
     }
 }
 
@@ -114,20 +137,20 @@ TEST(SubsurfaceRough, EntryAndExitPassTheBSDFChecks) {
             EXPECT_TRUE(check.chi2.passes(alpha)) << check.chi2.message;
             EXPECT_EQ(check.weight_mismatches + check.bad_values, 0) << check.first_problem;
             // The lobe's pdf integrates to at most its probability R (the rest enters).
-            EXPECT_LE(check.chi2.pdf_integral, table_reflectance(*b, c) + 2e-3);
+            Albedo t = tables(*b, c);
+            EXPECT_LE(check.chi2.pdf_integral, t.reflect + 2e-3);
             // A pdf without the reflection's Jacobian 1 / (4 wo.m) must fail the same test.
             auto wrong = [&](Vector3f wo) {
                 Vector3f m = normalize(si.wi + wo);
                 return b->pdf(ctx, si, wo) * 4 * std::max(dot(wo, m), 0.f);
             };
             EXPECT_FALSE(test::check_sampling(*b, si, cfg, wrong).chi2.passes(alpha));
-            // Energy: the lobe's reflectance plus the probability 1 - R of entering (weight 1)
-            // is 1 up to the table's error, never more.
+            // Energy: the lobe's reflectance R plus the part T that enters, at most 1.
             int bad = 0;
             Color a = test::directional_albedo(*b, si, 100000, bad);
             EXPECT_EQ(bad, 0);
-            EXPECT_LE(a.g, 1.005f);
-            EXPECT_GE(a.g, 0.98f);
+            EXPECT_LE(a.g, 1.f);
+            EXPECT_NEAR(a.g, t.reflect + t.transmit, 0.01f * t.reflect + 2e-3f);
         }
         EXPECT_EQ(test::find_bad_values(*b), "") << boundary;
         // The exit term T cos / (c pi) reflects everything and is sampled as its pdf says.
@@ -146,13 +169,16 @@ TEST(SubsurfaceRough, EntryAndExitPassTheBSDFChecks) {
     }
 }
 
-// At the smallest alpha (1e-4, the clamp) the rough boundary is the smooth one: the same
-// entering probability 1 - F, exit term, total reflectance, and (up to noise) the same image.
+// At the smallest alpha (1e-4, the clamp) the rough boundary is the smooth one: R = F and
+// T = 1 - F, the same exit term and total reflectance, and (up to noise) the same image.
 TEST(SubsurfaceRough, SmallestAlphaMatchesTheSmoothBoundary) {
     auto smooth = subsurface("");
     auto rough = subsurface(R"(<float name="alpha" value="1e-4"/>)");
-    for (float c : {1.f, 0.8f, 0.5f, 0.3f, 0.15f, 0.05f, 0.01f})
-        EXPECT_NEAR(table_reflectance(*rough, c), table_reflectance(*smooth, c), 1e-3) << c;
+    for (float c : {1.f, 0.8f, 0.5f, 0.3f, 0.15f, 0.05f, 0.01f}) {
+        Albedo r = tables(*rough, c), f = tables(*smooth, c);
+        EXPECT_NEAR(r.reflect, f.reflect, 1e-3) << c;
+        EXPECT_NEAR(r.transmit, 1 - f.reflect, 1e-3) << c;
+    }
     const BSSRDF &s = *smooth->bssrdf(), &r = *rough->bssrdf();
     for (int k = 0; k < 3; ++k)
         EXPECT_NEAR(r.total_reflectance()[k], s.total_reflectance()[k],

@@ -26,26 +26,22 @@ GaussLegendre::GaussLegendre(int n) {
     }
 }
 
-double rough_dielectric_albedo(const MicrofacetDistribution &distr, Vector3f wi, float eta,
-                               bool transmit, const GaussLegendre &rule) {
+RoughAlbedo rough_dielectric_albedo(const MicrofacetDistribution &distr, Vector3f wi, float eta,
+                                    const GaussLegendre &rule) {
     const std::vector<double> &nodes = rule.nodes, &weights = rule.weights;
-    double sum = 0;
+    RoughAlbedo sum;
     for (size_t a = 0; a < nodes.size(); ++a)
         for (size_t b = 0; b < nodes.size(); ++b) {
             Vector3f m = distr.sample(wi, {float(nodes[b]), float(nodes[a])});
             float cos_im = dot(wi, m);
             DielectricFresnel f = fresnel_dielectric(cos_im, eta);
-            Vector3f wo;
-            if (transmit) {
-                if (f.reflectance >= 1) continue;
-                wo = refract(wi, m, f.cos_theta_t, f.eta_ti);
-                if (wo.z * wi.z >= 0) continue;
-            } else {
-                wo = reflect(wi, m);
-                if (wo.z <= 0) continue;
+            if (f.reflectance < 1) {
+                Vector3f wo = refract(wi, m, f.cos_theta_t, f.eta_ti);
+                if (wo.z * wi.z < 0)
+                    sum.transmit += weights[a] * weights[b] * distr.G1(wo, m) * (1 - f.reflectance);
             }
-            float value = transmit ? 1 - f.reflectance : f.reflectance;
-            sum += weights[a] * weights[b] * distr.G1(wo, m) * value;
+            Vector3f wo = reflect(wi, m);
+            if (wo.z > 0) sum.reflect += weights[a] * weights[b] * distr.G1(wo, m) * f.reflectance;
         }
     return sum;
 }

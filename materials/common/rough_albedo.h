@@ -16,12 +16,17 @@ struct GaussLegendre {
     std::vector<double> nodes, weights;
 };
 
-/// The fraction of light arriving along `wi` (wi.z > 0) that the interface reflects
-/// (`transmit` false) or transmits, where `eta` is the relative IOR across it in the direction
-/// of travel: the rule's sum over visible normals m of G1(wo, m) times the microfacet's Fresnel
-/// reflectance or transmittance (reflections below the horizon lost). `distr` must sample
-/// visible normals.
-double rough_dielectric_albedo(const MicrofacetDistribution &distr, Vector3f wi, float eta,
-                               bool transmit, const GaussLegendre &rule);
+struct RoughAlbedo {
+    /// Fractions of the incident energy reflected and transmitted; the rest, Smith's model's
+    /// loss (light that would scatter between microfacets), is lost.
+    double reflect = 0, transmit = 0;
+};
+
+/// The fractions of light arriving along `wi` (wi.z > 0) that the interface reflects and
+/// transmits, where `eta` is the relative IOR across it in the direction of travel: the rule's
+/// sum over visible normals m of G1(wo, m) times the microfacet's Fresnel reflectance or
+/// transmittance (directions on the wrong side lost). `distr` must sample visible normals.
+RoughAlbedo rough_dielectric_albedo(const MicrofacetDistribution &distr, Vector3f wi, float eta,
+                                    const GaussLegendre &rule);
 
 } // namespace radiant
