@@ -153,19 +153,31 @@ TEST(SubsurfaceRough, EntryAndExitPassTheBSDFChecks) {
             EXPECT_NEAR(a.g, t.reflect + t.transmit, 0.01f * t.reflect + 2e-3f);
         }
         EXPECT_EQ(test::find_bad_values(*b), "") << boundary;
+        EXPECT_LT(test::reciprocity_error(*b, 2000), 1e-4) << boundary;
+        // Reciprocity of the BSSRDF T(cos_o) Sp T(cos_i) / (c pi): the exit term Sw is the
+        // entry's T as a function of the outside cosine, up to the constant c pi.
+        const BSDF &exit_term = b->bssrdf()->exit_bsdf();
+        SurfaceInteraction up = test::local_interaction(1);
+        auto sw = [&](float c) {
+            return exit_term.eval({}, up, Vector3f(std::sqrt(1 - c * c), 0, c)).g / c;
+        };
+        for (float c : cosines)
+            EXPECT_NEAR(sw(c) / tables(*b, c).transmit, sw(1) / tables(*b, 1).transmit,
+                        1e-4 * sw(1) / tables(*b, 1).transmit)
+                << boundary << " cos " << c;
         // The exit term T cos / (c pi) reflects everything and is sampled as its pdf says.
-        const BSDF &exit = b->bssrdf()->exit_bsdf();
         for (float c : {0.9f, 0.3f}) {
             int bad = 0;
             SurfaceInteraction si = test::local_interaction(c);
-            EXPECT_NEAR(test::directional_albedo(exit, si, 200000, bad).g, 1, 5e-3) << boundary;
+            EXPECT_NEAR(test::directional_albedo(exit_term, si, 200000, bad).g, 1, 5e-3)
+                << boundary;
             EXPECT_EQ(bad, 0);
             test::SphereChi2Config ecfg;
-            auto check = test::check_sampling(exit, si, ecfg);
+            auto check = test::check_sampling(exit_term, si, ecfg);
             EXPECT_TRUE(check.chi2.passes(0.01)) << check.chi2.message;
             EXPECT_EQ(check.weight_mismatches + check.bad_values, 0) << check.first_problem;
         }
-        EXPECT_EQ(test::find_bad_values(exit), "") << boundary;
+        EXPECT_EQ(test::find_bad_values(exit_term), "") << boundary;
     }
 }
 
