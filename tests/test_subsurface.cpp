@@ -199,7 +199,15 @@ TEST(Subsurface, HardCasesStayFiniteAndNonNegative) {
         R"(<rgb name="sigma_a" value="0.1"/><rgb name="sigma_s" value="1, 0, 1"/>
            <float name="alpha" value="0.3"/>)",
         R"(<rgb name="sigma_a" value="0.001"/><rgb name="sigma_s" value="0.01"/>
-           <float name="alpha" value="0.3"/>)"};
+           <float name="alpha" value="0.3"/>)",
+        // Rough boundaries into a lighter interior (total internal reflection from outside)
+        // and between equal indices.
+        R"(<rgb name="sigma_a" value="0.01"/><rgb name="sigma_s" value="1"/>
+           <float name="alpha" value="0.3"/><float name="int_ior" value="1.1"/>
+           <float name="ext_ior" value="1.5"/>)",
+        R"(<rgb name="sigma_a" value="0.01"/><rgb name="sigma_s" value="1"/>
+           <float name="alpha" value="0.3"/><float name="int_ior" value="1.5"/>
+           <float name="ext_ior" value="1.5"/>)"};
     for (const std::string &params : cases) {
         Image img = test::render_string(test::scene_xml(
             R"(<shape type="sphere"><float name="radius" value="0.5"/><bsdf type="subsurface">)" +

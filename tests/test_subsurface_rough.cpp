@@ -21,12 +21,14 @@ using namespace radiant;
 namespace {
 
 /// Boundaries of the tests: the validation's (Beckmann 0.3), GGX, a rough GGX into a denser
-/// medium, and a narrow Beckmann lobe sampled without visible normals.
+/// medium, a narrow Beckmann lobe sampled without visible normals, and a lighter interior
+/// (total internal reflection from outside).
 const char *const Boundaries[] = {
     R"(<float name="alpha" value="0.3"/>)",
     R"(<float name="alpha" value="0.3"/><string name="distribution" value="ggx"/>)",
     R"(<float name="alpha" value="0.8"/><string name="distribution" value="ggx"/><float name="int_ior" value="1.5"/>)",
     R"(<float name="alpha" value="0.05"/><boolean name="sample_visible" value="false"/>)",
+    R"(<float name="alpha" value="0.2"/><float name="int_ior" value="1.1"/><float name="ext_ior" value="1.5"/>)",
 };
 
 std::shared_ptr<BSDF> subsurface(const std::string &boundary) {
@@ -161,10 +163,9 @@ TEST(SubsurfaceRough, EntryAndExitPassTheBSDFChecks) {
         auto sw = [&](float c) {
             return exit_term.eval({}, up, Vector3f(std::sqrt(1 - c * c), 0, c)).g / c;
         };
+        const float k = sw(1) / tables(*b, 1).transmit;
         for (float c : cosines)
-            EXPECT_NEAR(sw(c) / tables(*b, c).transmit, sw(1) / tables(*b, 1).transmit,
-                        1e-4 * sw(1) / tables(*b, 1).transmit)
-                << boundary << " cos " << c;
+            EXPECT_NEAR(sw(c), k * tables(*b, c).transmit, 1e-4 * k) << boundary << " cos " << c;
         // The exit term T cos / (c pi) reflects everything and is sampled as its pdf says.
         for (float c : {0.9f, 0.3f}) {
             int bad = 0;
@@ -172,8 +173,12 @@ TEST(SubsurfaceRough, EntryAndExitPassTheBSDFChecks) {
             EXPECT_NEAR(test::directional_albedo(exit_term, si, 200000, bad).g, 1, 5e-3)
                 << boundary;
             EXPECT_EQ(bad, 0);
-            test::SphereChi2Config ecfg;
-            auto check = test::check_sampling(exit_term, si, ecfg);
+            // Under total internal reflection from outside Sw is zero: those cosine samples
+            // weigh nothing and count as failures, so the pdf is compared where Sw > 0.
+            auto where_nonzero = [&](Vector3f wo) {
+                return exit_term.eval({}, si, wo).g > 0 ? exit_term.pdf({}, si, wo) : 0.f;
+            };
+            auto check = test::check_sampling(exit_term, si, {}, where_nonzero);
             EXPECT_TRUE(check.chi2.passes(0.01)) << check.chi2.message;
             EXPECT_EQ(check.weight_mismatches + check.bad_values, 0) << check.first_problem;
         }
