@@ -62,6 +62,18 @@ set_target_properties(test_whitted_nofresnel PROPERTIES OUTPUT_NAME whitted_nofr
 # ones (delta and ratio tracking), to check those estimators against the analytic transmittance.
 radiant_integrator_variant(volpath volpath_nomis RADIANT_TEST_DROP_NEE_MIS broken)
 radiant_integrator_variant(volpath volpath_tracking RADIANT_TEST_TRACKING reference)
+# The same two variants of the volumetric path tracer with spectral MIS.
+radiant_integrator_variant(volpathmis volpathmis_nomis RADIANT_TEST_DROP_NEE_MIS broken)
+radiant_integrator_variant(volpathmis volpathmis_tracking RADIANT_TEST_TRACKING reference)
+# A homogeneous medium with twice its sigma_t as majorant, reported as heterogeneous: tracking
+# meets null collisions, and the transmittance is still exp(-sigma_t d).
+add_library(test_homogeneous_padded MODULE ${PROJECT_SOURCE_DIR}/plugins/media/homogeneous.cpp)
+target_link_libraries(test_homogeneous_padded PRIVATE radiant::core)
+target_compile_definitions(test_homogeneous_padded PRIVATE
+  RADIANT_PLUGIN_NAME="homogeneous_padded" RADIANT_TEST_PADDED_MAJORANT)
+set_target_properties(test_homogeneous_padded PROPERTIES OUTPUT_NAME homogeneous_padded PREFIX ""
+  SUFFIX ".so" CXX_VISIBILITY_PRESET hidden
+  LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests/plugins/reference)
 # SPPM with its density-estimation kernel's normalisation 10% too large.
 add_library(test_sppm_badkernel MODULE ${PROJECT_SOURCE_DIR}/integrators/photon/sppm.cpp
   ${PROJECT_SOURCE_DIR}/integrators/photon/photons.cpp)
@@ -90,6 +102,7 @@ function(radiant_test name)
     test_whitted_nofresnel
     test_direct_nomis
     test_path_cosine test_not_a_plugin test_throwing test_volpath_tracking test_volpath_nomis
+    test_volpathmis_tracking test_volpathmis_nomis test_homogeneous_padded
     test_sppm_badkernel
     ${plugins})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)

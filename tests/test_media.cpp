@@ -1,8 +1,9 @@
 // Participating media: the phase functions' sampling by chi-square (and a wrong pdf that must
 // fail), the homogeneous medium's transmittance against exp(-sigma_t d) through free-flight
-// sampling, a sensor inside a medium and shadow rays, the same with delta and ratio tracking,
-// white furnaces in albedo-1 media behind null and dielectric boundaries, the scene syntax of
-// media on shapes and sensors, and bit-identical renders at any thread count.
+// sampling, a sensor inside a medium and shadow rays, the same with delta and ratio tracking
+// and with null collisions (a padded majorant), white furnaces in albedo-1 media behind null
+// and dielectric boundaries, the scene syntax of media on shapes and sensors, and
+// bit-identical renders at any thread count; each for volpath and volpathmis.
 #include "common.h"
 #include "radiant/medium.h"
 #include "radiant/plugin.h"
@@ -47,6 +48,21 @@ std::pair<double, double> channel_mean(const Image &img, int c) {
 }
 
 const std::string VolPath = R"(<integrator type="volpath"/>)";
+
+/// The volumetric integrators, and their builds that track homogeneous media as heterogeneous.
+const std::vector<std::string> VolumeIntegrators = {"volpath", "volpath_tracking", "volpathmis",
+                                                    "volpathmis_tracking"};
+
+std::string integrator_element(const std::string &name) {
+    return "<integrator type=\"" + name + "\"/>";
+}
+
+/// `medium` of type homogeneous also as homogeneous_padded (majorant 2 sigma_t: null collisions).
+std::vector<std::string> with_padded(const std::string &medium) {
+    std::string padded = medium;
+    padded.replace(padded.find("homogeneous"), 11, "homogeneous_padded");
+    return {medium, padded};
+}
 
 /// An area light filling the view behind a 2-unit cube (z from -1 to 1) of `medium`; the
 /// camera at z = 4 sees it through the cube with a narrow field of view.
@@ -129,20 +145,36 @@ TEST(PhaseFunctions, SamplesFollowTheirPdfAndAWrongPdfFails) {
 // The channels differ, so the spectral free-flight weights (tr / pdf of the sampled channel)
 // are exercised.
 TEST(Homogeneous, TransmittanceIsExpOfMinusSigmaTTimesDistance) {
+    PluginRegistry::instance().set_search_path({RADIANT_TEST_PLUGINS "/reference"});
     const Color sigma(0.2f, 0.6f, 1.2f);
     const std::string medium = R"(<medium type="homogeneous" name="interior">
         <rgb name="sigma_t" value="0.1, 0.3, 0.6"/><float name="scale" value="2"/>
         <float name="albedo" value="0"/></medium>)";
-    for (std::string integrator : {"volpath", "volpath_tracking"}) {
-        if (integrator == "volpath_tracking")
-            PluginRegistry::instance().set_search_path({RADIANT_TEST_PLUGINS "/reference"});
-        Image img = test::render_string(
-            slab_scene(medium, "<integrator type=\"" + integrator + "\"/>", 256));
-        for (int c = 0; c < 3; ++c) {
-            auto [m, se] = channel_mean(img, c);
-            double expected = std::exp(-2.0 * sigma[c]);
-            EXPECT_NEAR(m, expected, 4 * se + 1e-3 * expected) << integrator << " channel " << c;
+    for (const std::string &integrator : VolumeIntegrators)
+        for (const std::string &m : with_padded(medium)) {
+            Image img = test::render_string(slab_scene(m, integrator_element(integrator), 256));
+            for (int c = 0; c < 3; ++c) {
+                auto [mean, se] = channel_mean(img, c);
+                double expected = std::exp(-2.0 * sigma[c]);
+                EXPECT_NEAR(mean, expected, 4 * se + 1e-3 * expected)
+                    << integrator << m << " channel " << c;
+            }
         }
+}
+
+// Spectral MIS at work: through the same absorbing slab with sigma_t 0.2 / 1 / 2 (d = 2), volpath
+// weights a path that crossed with the blue channel's distances by tr_c / tr_blue in the other
+// channels (up to 37), volpathmis by tr_c / mean tr (at most 2.4); the variance per sample is
+// then 7.7 times smaller in every channel (9.05 against 1.18 in red, computed by hand).
+TEST(Homogeneous, SpectralMisLowersTheNoiseOfAChromaticMedium) {
+    const std::string medium = R"(<medium type="homogeneous" name="interior">
+        <rgb name="sigma_t" value="0.1, 0.5, 1"/><float name="scale" value="2"/>
+        <float name="albedo" value="0"/></medium>)";
+    Image plain = test::render_string(slab_scene(medium, VolPath, 256));
+    Image mis = test::render_string(slab_scene(medium, integrator_element("volpathmis"), 256));
+    for (int c = 0; c < 3; ++c) {
+        double se_plain = channel_mean(plain, c).second, se_mis = channel_mean(mis, c).second;
+        EXPECT_GT(se_plain * se_plain, 4 * se_mis * se_mis) << "channel " << c;
     }
 }
 
@@ -164,26 +196,27 @@ TEST(Homogeneous, SensorMediumAndShadowRaysAttenuate) {
         auto [m, se] = channel_mean(img, 1);
         EXPECT_NEAR(m, std::exp(-0.3 * 5), 4 * se + 1e-3);
     }
-    for (std::string integrator : {"volpath", "volpath_tracking"}) {
-        if (integrator == "volpath_tracking")
-            PluginRegistry::instance().set_search_path({RADIANT_TEST_PLUGINS "/reference"});
-        // Plane z = 0 seen by the camera at z = 4; the light at (0, 0, 3) shines through a
-        // 1-unit slab (z from 1 to 2) of sigma_t 0.7 that the camera ray crosses too.
-        std::string xml = test::scene_xml(R"(
+    PluginRegistry::instance().set_search_path({RADIANT_TEST_PLUGINS "/reference"});
+    const std::string medium = R"(<medium type="homogeneous" name="interior">
+        <float name="sigma_t" value="0.7"/><float name="albedo" value="0"/></medium>)";
+    for (const std::string &integrator : VolumeIntegrators)
+        for (const std::string &m : with_padded(medium)) {
+            // Plane z = 0 seen by the camera at z = 4; the light at (0, 0, 3) shines through a
+            // 1-unit slab (z from 1 to 2) of sigma_t 0.7 that the camera ray crosses too.
+            std::string xml = test::scene_xml(R"(
             <shape type="rectangle"><transform name="to_world"><scale value="5"/></transform>
                 <bsdf type="diffuse"><rgb name="reflectance" value="1"/></bsdf></shape>
-            <shape type="cube"><bsdf type="null"/><transform name="to_world"><scale x="4" y="4" z="0.5"/><translate z="1.5"/></transform>
-                <medium type="homogeneous" name="interior"><float name="sigma_t" value="0.7"/>
-                <float name="albedo" value="0"/></medium></shape>
+            <shape type="cube"><bsdf type="null"/><transform name="to_world"><scale x="4" y="4" z="0.5"/><translate z="1.5"/></transform>)" +
+                                                  m + R"(</shape>
             <emitter type="point"><point name="position" value="0, 0, 3"/><rgb name="intensity" value="9"/></emitter>)",
-                                          4, 256, "<integrator type=\"" + integrator + "\"/>");
-        size_t pos = xml.find("value=\"40\"");
-        xml.replace(pos, 10, "value=\"0.5\"");
-        Image img = test::render_string(xml);
-        auto [m, se] = channel_mean(img, 0);
-        double expected = 9.0 / 9.0 * InvPi * std::exp(-0.7 * 2);
-        EXPECT_NEAR(m, expected, 4 * se + 2e-3 * expected) << integrator;
-    }
+                                              4, 256, integrator_element(integrator));
+            size_t pos = xml.find("value=\"40\"");
+            xml.replace(pos, 10, "value=\"0.5\"");
+            Image img = test::render_string(xml);
+            auto [mean, se] = channel_mean(img, 0);
+            double expected = 9.0 / 9.0 * InvPi * std::exp(-0.7 * 2);
+            EXPECT_NEAR(mean, expected, 4 * se + 2e-3 * expected) << integrator << m;
+        }
 }
 
 // White furnaces: a sphere of scattering, non-absorbing medium under a uniform sky of radiance
@@ -191,24 +224,57 @@ TEST(Homogeneous, SensorMediumAndShadowRaysAttenuate) {
 // free-flight weights make single samples differ), whatever its boundary (null, or a lossless
 // smooth dielectric, whose eta^2 radiance scaling cancels on the way in and out), its phase
 // function or its optical thickness.
+// volpathmis also without spectral MIS (Mitsuba's use_spectral_mis), and all with null
+// collisions (homogeneous_padded). In a strongly chromatic medium with null collisions
+// (sigma_t 0.5 / 2 / 6) only spectral MIS converges at this sample count: the others weigh
+// each null collision by (tr_i / tr_c) (sigma_t_i / sigma_t_c), whose product over a walk
+// has so heavy a tail that 256 spp gave 0.59 to 0.73 instead of 1.
 TEST(Homogeneous, AlbedoOneFurnaceReturnsTheSky) {
-    const std::string media[] = {
-        R"(<medium type="homogeneous" name="interior"><float name="sigma_t" value="3"/><float name="albedo" value="1"/></medium>)",
+    PluginRegistry::instance().set_search_path({RADIANT_TEST_PLUGINS "/reference"});
+    const std::string chromatic =
         R"(<medium type="homogeneous" name="interior"><rgb name="sigma_t" value="1, 1.5, 2"/><float name="albedo" value="1"/>
-            <phase type="hg"><float name="g" value="0.7"/></phase></medium>)"};
+            <phase type="hg"><float name="g" value="0.7"/></phase></medium>)";
+    std::vector<std::string> media = with_padded(chromatic);
+    media.push_back(
+        R"(<medium type="homogeneous" name="interior"><float name="sigma_t" value="3"/><float name="albedo" value="1"/></medium>)");
+    const std::string strongly_chromatic =
+        R"(<medium type="homogeneous_padded" name="interior"><rgb name="sigma_t" value="0.5, 2, 6"/><float name="albedo" value="1"/></medium>)";
     const std::string boundaries[] = {R"(<bsdf type="null"/>)", R"(<bsdf type="dielectric"/>)"};
-    for (const std::string &medium : media)
+    const std::string integrators[] = {
+        VolPath, integrator_element("volpathmis"),
+        R"(<integrator type="volpathmis"><boolean name="use_spectral_mis" value="false"/></integrator>)"};
+    for (const std::string &integrator : integrators)
         for (const std::string &bsdf : boundaries) {
-            Image img = test::render_string(test::scene_xml(
-                R"(<shape type="sphere"><float name="radius" value="1.4"/>)" + bsdf + medium +
-                    R"(</shape><emitter type="constant"><rgb name="radiance" value="1"/></emitter>)",
-                8, 256, VolPath));
-            for (int c = 0; c < 3; ++c) {
-                auto [m, se] = channel_mean(img, c);
-                EXPECT_NEAR(m, 1, 4 * se + 1e-4) << bsdf << medium << " channel " << c;
+            std::vector<std::string> cases = media;
+            if (integrator == integrator_element("volpathmis")) cases.push_back(strongly_chromatic);
+            for (const std::string &medium : cases) {
+                Image img = test::render_string(test::scene_xml(
+                    R"(<shape type="sphere"><float name="radius" value="1.4"/>)" + bsdf + medium +
+                        R"(</shape><emitter type="constant"><rgb name="radiance" value="1"/></emitter>)",
+                    8, 256, integrator));
+                for (int c = 0; c < 3; ++c) {
+                    auto [m, se] = channel_mean(img, c);
+                    EXPECT_NEAR(m, 1, 4 * se + 1e-4)
+                        << integrator << bsdf << medium << " channel " << c;
+                }
+                for (float v : img.data) EXPECT_TRUE(std::isfinite(v) && v >= 0);
             }
-            for (float v : img.data) EXPECT_TRUE(std::isfinite(v) && v >= 0);
         }
+}
+
+// Inside a closed, emitting diffuse sphere (Le 1, albedo 0.5) every path sees 1 / (1 - 0.5) = 2,
+// and Russian roulette acts from the sixth bounce: if it divided only the path's ratios, as
+// Mitsuba 3.6's volpathmis does, the MIS weights of emitter hits and shadow rays would no
+// longer sum to one (radiant gave 1.9898 so, 0.5% low); the tolerance is far below that.
+TEST(Homogeneous, VolPathMisRouletteKeepsTheMisWeightsSummingToOne) {
+    const std::string body = R"(<shape type="sphere"><float name="radius" value="10"/>
+        <boolean name="flip_normals" value="true"/><bsdf type="diffuse"><rgb name="reflectance" value="0.5"/></bsdf>
+        <emitter type="area"><rgb name="radiance" value="1"/></emitter></shape>)";
+    Image img =
+        test::render_string(test::scene_xml(body, 16, 256, integrator_element("volpathmis")));
+    auto [m, se] = channel_mean(img, 1);
+    EXPECT_NEAR(m, 2, 4 * se);
+    EXPECT_LT(4 * se, 0.005);
 }
 
 TEST(Homogeneous, RendersAreBitIdenticalAtAnyThreadCount) {
@@ -218,9 +284,13 @@ TEST(Homogeneous, RendersAreBitIdenticalAtAnyThreadCount) {
             <phase type="hg"><float name="g" value="0.3"/></phase></medium></shape>
         <emitter type="constant"><rgb name="radiance" value="1"/></emitter>)",
         16, 8, VolPath);
-    Image one = test::render_string(xml, 1), many = test::render_string(xml, 4);
-    EXPECT_EQ(one.data, many.data);
-    for (float v : one.data) EXPECT_TRUE(std::isfinite(v) && v >= 0);
+    for (const std::string &integrator : {"volpath", "volpathmis"}) {
+        std::string x = xml;
+        x.replace(x.find(VolPath), VolPath.size(), integrator_element(integrator));
+        Image one = test::render_string(x, 1), many = test::render_string(x, 4);
+        EXPECT_EQ(one.data, many.data) << integrator;
+        for (float v : one.data) EXPECT_TRUE(std::isfinite(v) && v >= 0);
+    }
 }
 
 TEST(Homogeneous, SceneSyntaxAndParameterChecks) {
@@ -255,7 +325,12 @@ TEST(Homogeneous, SceneSyntaxAndParameterChecks) {
         load(
             R"(<shape type="sphere"><medium type="homogeneous" name="interior"><phase type="hg"/><phase type="isotropic"/></medium></shape>)"),
         Error);
-    EXPECT_THROW(
-        load(R"(<integrator type="volpath"><integer name="max_depth" value="-2"/></integrator>)"),
-        Error);
+    for (std::string type : {"volpath", "volpathmis"}) {
+        EXPECT_THROW(load("<integrator type=\"" + type +
+                          R"("><integer name="max_depth" value="-2"/></integrator>)"),
+                     Error);
+        EXPECT_THROW(load("<integrator type=\"" + type +
+                          R"("><boolean name="hide_emitter" value="true"/></integrator>)"),
+                     Error);
+    }
 }

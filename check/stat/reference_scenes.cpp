@@ -51,6 +51,8 @@ std::vector<RefScene> read_reference_list(const fs::path &root) {
                 s.test_spp = uint32_t(std::stoul(kv.substr(5)));
             else if (kv.rfind("!ref=", 0) == 0)
                 s.reference = kv.substr(5);
+            else if (kv.rfind("!integrator=", 0) == 0)
+                s.integrator = kv.substr(12);
             else if (kv[0] == '!')
                 s.flags.insert(kv.substr(1));
             else
@@ -68,6 +70,12 @@ Estimate render_reference_scene(const fs::path &root, const RefScene &s,
                                 uint32_t seed) {
     std::ifstream in(root / s.file);
     std::string xml((std::istreambuf_iterator<char>(in)), {});
+    // !integrator=NAME: the first integrator element names NAME instead.
+    if (std::string named = s.integrator.empty() ? s.integrator : first_integrator_type(root, s);
+        named != s.integrator) {
+        const std::string tag = "<integrator type=\"";
+        xml.replace(xml.find(tag + named + '"'), tag.size() + named.size(), tag + s.integrator);
+    }
     if (!from.empty()) {
         size_t pos = xml.find(from);
         if (pos == std::string::npos)
@@ -91,8 +99,8 @@ Estimate render_reference_scene(const fs::path &root, const RefScene &s,
 }
 
 std::string scene_integrator(const RefScene &s) {
-    if (s.flags.count("volpath")) return "volpath";
-    return s.integrator.empty() ? "path" : s.integrator;
+    if (!s.integrator.empty()) return s.integrator;
+    return s.flags.count("volpath") ? "volpath" : "path";
 }
 
 std::string integrator_tag(const RefScene &s) {

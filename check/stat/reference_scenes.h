@@ -25,7 +25,9 @@ struct RefScene {
     /// Another scene whose reference this one shares (!ref=NAME), for an image that must
     /// equal another's; empty: its own.
     std::string reference;
-    /// The integrator a !own-integrator scene names (direct, ptracer); empty for the others.
+    /// The integrator the tests render the scene with, where its flags do not say: the one a
+    /// !own-integrator scene names (direct, ptracer), or NAME of !integrator=NAME, which
+    /// replaces the one the file names (the reference stays the file's); empty otherwise.
     std::string integrator;
 };
 
@@ -38,6 +40,7 @@ std::vector<RefScene> read_reference_list(const std::filesystem::path &root);
 
 /// Renders `s` at `spp` with `seed`, wrapped in `moment`, after replacing the first `from` in
 /// the scene text by `to` and applying `defines` over the list's. Throws when `from` is absent.
+/// `from` sees the scene with the integrator of !integrator=NAME already in place.
 Estimate render_reference_scene(const std::filesystem::path &root, const RefScene &s,
                                 const std::map<std::string, std::string> &defines,
                                 const std::string &from, const std::string &to, uint32_t spp,
@@ -49,8 +52,9 @@ Estimate read_reference(const std::filesystem::path &root, const RefScene &s);
 /// The text of the integrator element the list's scenes use.
 inline const std::string PathIntegratorTag = "<integrator type=\"path\">";
 
-/// The integrator a scene names: `volpath` for the !volpath scenes (participating media,
-/// which `path` ignores), its own for the !own-integrator scenes, `path` for the others.
+/// The integrator a scene renders with: NAME for !integrator=NAME, its own for the
+/// !own-integrator scenes, `volpath` for the other !volpath scenes (participating media,
+/// which `path` ignores), `path` for the rest.
 std::string scene_integrator(const RefScene &s);
 /// Its integrator element, the text a test replaces to render the scene with another one.
 std::string integrator_tag(const RefScene &s);

@@ -5,25 +5,12 @@
 // boundaries (index-matched shapes) and attenuates by the media it passes, and is combined
 // with BSDF and phase-function sampling by MIS (power heuristic). Emission reached by
 // specular chains (a dielectric boundary, which shadow rays cannot cross) counts in full.
-#include "radiant/bsdf.h"
+#include "../medium_walk.h"
 #include "radiant/integrator.h"
-#include "radiant/medium.h"
 #include "radiant/plugin.h"
 #include "radiant/sampler.h"
-#include "radiant/scene.h"
-
-#include <cmath>
 
 namespace radiant {
-
-#ifdef RADIANT_TEST_TRACKING
-// Built only as the test plugin `volpath_tracking`: homogeneous media are tracked as
-// heterogeneous ones would be (delta tracking along paths, ratio tracking on shadow rays), so
-// the tests can check those estimators against the analytic transmittance.
-constexpr bool ForceTracking = true;
-#else
-constexpr bool ForceTracking = false;
-#endif
 
 #ifdef RADIANT_TEST_DROP_NEE_MIS
 // Built only as the test plugin `volpath_nomis`: next-event estimation without its MIS weight,
@@ -63,11 +50,8 @@ public:
             if (depth >= m_max_depth) break;
 
             if (medium) {
-                MediumInteraction mei = medium->sample_interaction(ray, sampler.next_1d(), channel);
-                if (homogeneous(*medium) && mei.is_valid()) ray.tmax = mei.t;
-                if (needs_intersection) si = scene.ray_intersect(ray);
-                needs_intersection = false;
-                if (si.t < mei.t) mei.t = Inf;
+                MediumInteraction mei = media::sample_event(
+                    scene, *medium, ray, si, needs_intersection, sampler.next_1d(), channel);
                 const bool spectral = medium->has_spectral_extinction();
                 if (spectral) {
                     auto [tr, pdf] = medium->transmittance_eval_pdf(mei, si);
@@ -84,7 +68,7 @@ public:
                     }
                     if (++depth >= m_max_depth) break;
                     throughput *= spectral ? mei.sigma_s * (m / mei.sigma_t[channel])
-                                           : safe_ratio(mei.sigma_s, mei.sigma_t);
+                                           : media::safe_ratio(mei.sigma_s, mei.sigma_t);
                     const PhaseFunction &phase = mei.medium->phase_function();
                     SurfaceInteraction ref = mei.as_reference();
                     specular_chain = !mei.medium->use_emitter_sampling();
@@ -124,12 +108,9 @@ public:
                 Color Le = em->eval(si);
                 if (!Le.is_black()) {
                     float w = 1;
-                    if (!count_direct) {
-                        DirectionSample ds;
-                        Vector3f d = si.p - last.p;
-                        ds.p = si.p, ds.n = si.n, ds.dist = norm(d), ds.d = d / ds.dist;
-                        w = mis(last_pdf, scene.pdf_emitter_direction(last, ds, em));
-                    }
+                    if (!count_direct)
+                        w = mis(last_pdf,
+                                scene.pdf_emitter_direction(last, media::hit_sample(last, si), em));
                     result += throughput * Le * w;
                 }
             }
@@ -163,31 +144,13 @@ public:
     }
 
 private:
-    static bool homogeneous(const Medium &m) { return m.is_homogeneous() && !ForceTracking; }
-
-    /// a / b per channel, 0 where b is 0 (a channel that neither scatters nor absorbs).
-    static Color safe_ratio(Color a, Color b) {
-        Color r;
-        for (int c = 0; c < 3; ++c) r[c] = b[c] > 0 ? a[c] / b[c] : 0.f;
-        return r;
-    }
-
     /// Transmittance over `dist` along `ray` (unit direction) inside `medium`: analytic for a
     /// homogeneous medium, otherwise Mitsuba's ratio tracking (each tentative collision
     /// multiplies by sigma_n / majorant, per channel when the extinction is spectral).
     static Color transmittance(const Medium &medium, Ray ray, float dist, Sampler &sampler,
                                int channel) {
+        if (media::analytic(medium)) return media::homogeneous_transmittance(medium, ray, dist);
         ray.tmax = dist;
-        if (homogeneous(medium)) {
-            auto [hit, aabb_min, aabb_max] = medium.intersect_aabb(ray);
-            float len = hit ? std::min(dist, aabb_max) - std::max(ray.tmin, aabb_min) : 0.f;
-            MediumInteraction mi;
-            mi.p = ray.o, mi.wi = -ray.d;
-            Color sigma = medium.get_majorant(mi), tr;
-            for (int c = 0; c < 3; ++c)
-                tr[c] = len > 0 && sigma[c] > 0 ? std::exp(-sigma[c] * len) : 1.f;
-            return tr;
-        }
         Color tr(1.f);
         SurfaceInteraction end;
         for (;;) {
@@ -200,7 +163,7 @@ private:
             if (!mei.is_valid()) return tr;
             tr *= medium.has_spectral_extinction()
                       ? mei.sigma_n
-                      : safe_ratio(mei.sigma_n, mei.combined_extinction);
+                      : media::safe_ratio(mei.sigma_n, mei.combined_extinction);
             if (tr.is_black()) return tr;
             ray.o = mei.p;
             ray.tmax -= mei.t;
@@ -214,22 +177,16 @@ private:
                                                      const Medium *medium, int channel) const {
         auto [ds, value] = scene.sample_emitter_direction(ref, sampler.next_2d(), false);
         if (!(ds.pdf > 0) || value.is_black()) return {ds, Color()};
-        if (ref.is_medium_transition()) medium = ref.target_medium(ds.d);
-        Ray ray = ref.spawn_ray(ds.d);
-        // Stop just short of the emitter, as the path tracer's shadow rays do.
-        const float max_dist = ds.dist < Inf ? norm(ds.p - ray.o) * (1 - 1e-4f) : Inf;
-        float travelled = 0;
-        while (travelled < max_dist && !value.is_black()) {
-            ray.tmax = max_dist - travelled;
-            SurfaceInteraction si = scene.ray_intersect(ray);
-            if (medium)
-                value *= transmittance(*medium, ray, std::min(si.t, ray.tmax), sampler, channel);
-            if (!si.is_valid()) break;
-            value *= si.bsdf()->eval_null_transmission(si);
-            if (si.is_medium_transition()) medium = si.target_medium(ray.d);
-            travelled += si.t;
-            ray = si.spawn_ray(ray.d);
-        }
+        media::walk_shadow_ray(
+            scene, ref, ds, medium,
+            [&](const Medium &m, const Ray &ray, float dist) {
+                value *= transmittance(m, ray, dist, sampler, channel);
+                return !value.is_black();
+            },
+            [&](Color transmission) {
+                value *= transmission;
+                return !value.is_black();
+            });
         return {ds, value};
     }
 

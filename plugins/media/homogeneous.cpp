@@ -7,6 +7,15 @@
 
 namespace radiant {
 
+#ifdef RADIANT_TEST_PADDED_MAJORANT
+// Built only as the test plugin `homogeneous_padded`: the majorant is twice sigma_t and the
+// medium says it is not homogeneous, so integrators track it with null collisions (sigma_n =
+// sigma_t) as they track heterogeneous media, while its transmittance stays exp(-sigma_t d).
+constexpr float MajorantScale = 2;
+#else
+constexpr float MajorantScale = 1;
+#endif
+
 class HomogeneousMedium final : public Medium {
 public:
     explicit HomogeneousMedium(const Properties &props) : Medium(props) {
@@ -23,15 +32,17 @@ public:
             throw props.error("scale", "scale must be finite and not negative");
         m_sigma_t = sigma_t * scale;
         m_sigma_s = m_sigma_t * albedo;
-        m_is_homogeneous = true;
+        m_is_homogeneous = MajorantScale == 1;
         m_has_spectral_extinction = props.get_bool("has_spectral_extinction", true);
     }
 
-    Color get_majorant(const MediumInteraction &) const override { return m_sigma_t; }
+    Color get_majorant(const MediumInteraction &) const override {
+        return m_sigma_t * MajorantScale;
+    }
 
     std::tuple<Color, Color, Color>
     get_scattering_coefficients(const MediumInteraction &) const override {
-        return {m_sigma_s, Color(), m_sigma_t};
+        return {m_sigma_s, m_sigma_t * (MajorantScale - 1), m_sigma_t};
     }
 
     std::tuple<bool, float, float> intersect_aabb(const Ray &) const override {

@@ -1,0 +1,1 @@
+radiant_add_plugin(volpathmis SOURCES volpathmis.cpp)
