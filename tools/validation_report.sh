@@ -17,14 +17,22 @@ grep -v '^#' scenes/validation/list.txt | while read -r name file rest; do
   [ -n "$name" ] || continue
   defines=()
   mitsuba=(--mitsuba --mitsuba-variants scalar_rgb,llvm_ad_rgb)
-  for kv in $rest; do [[ $kv == !* ]] || defines+=(-D "$kv"); done
+  integrators=()
+  ref=$name
+  for kv in $rest; do
+    case $kv in
+      '!ref='*) ref=${kv#!ref=} ;;  # another scene's reference
+      '!integrator='*) integrators=(--integrators "${kv#!integrator=}") ;;
+      '!'*) ;;
+      *) defines+=(-D "$kv") ;;
+    esac
+  done
   # Mitsuba 3 cannot render the models whose reference radiant made itself.
   [[ " $rest " == *" !radiant-ref "* ]] && mitsuba=()
   # Where Whitted's transport is exact, it is timed beside the path tracer.
-  integrators=()
   [[ " $rest " == *" !whitted "* ]] && integrators=(--integrators path,whitted)
   dir=$(mktemp -d)
-  build/bin/radiant converge "$file" --ref "scenes/refs/$name.exr" --ref-var "scenes/refs/$name-var.exr" \
+  build/bin/radiant converge "$file" --ref "scenes/refs/$ref.exr" --ref-var "scenes/refs/$ref-var.exr" \
     --budget "$budget" "${mitsuba[@]}" "${integrators[@]}" -o "$dir" "${defines[@]}" > "$dir/log.txt"
   cp "$dir/converge.png" "$out/$name.png"
   grep ': relMSE 1e-2 in' "$dir/log.txt" | while IFS= read -r line; do
