@@ -1,7 +1,7 @@
 // Pinhole camera (Mitsuba 3 `perspective`). Camera space looks down +Z with +Y up and +X to
 // the left, so the left edge of the image sees +X.
-#include "projective.h"
 #include "radiant/plugin.h"
+#include "radiant/projective.h"
 #include "radiant/sensor.h"
 
 #include <cmath>
@@ -12,6 +12,7 @@ class Perspective final : public Sensor {
 public:
     explicit Perspective(const Properties &props) : Sensor(props) {
         m_to_world = props.get_transform("to_world", Transform());
+        require_rigid(props, m_to_world);
         m_near = props.get_float("near_clip", 1e-2f);
         m_far = props.get_float("far_clip", 1e4f);
         if (!(m_near > 0) || !(m_far > m_near))

@@ -1,9 +1,9 @@
 // Perspective camera with a thin lens (Mitsuba 3 `thinlens`): rays leave a point of the
 // circular aperture towards the point of the focal plane that the pinhole camera would see,
 // so only the plane at focus_distance is sharp.
-#include "projective.h"
 #include "radiant/logging.h"
 #include "radiant/plugin.h"
+#include "radiant/projective.h"
 #include "radiant/sensor.h"
 #include "radiant/warp.h"
 
@@ -31,10 +31,7 @@ public:
             m_radius = std::numeric_limits<float>::epsilon();
         }
         if (!(m_focus > 0)) throw props.error("focus_distance", "must be positive");
-        for (int i = 0; i < 3; ++i)
-            if (std::abs(norm(m_to_world.column(i)) - 1) > 1e-4f)
-                throw props.error("to_world", "a thinlens camera's to_world must not scale "
-                                              "(as in Mitsuba)");
+        require_rigid(props, m_to_world);
         props.ignore({"srf"});
         m_tan = read_fov(props, float(m_film->width()), float(m_film->height()));
     }
