@@ -30,13 +30,15 @@ std::string box() {
     <emitter type="area"><rgb name="radiance" value="17, 12, 4"/></emitter></shape>
 <sensor type="perspective">
     <float name="fov" value="39.3"/>
-    <float name="near_clip" value="0.01"/><float name="far_clip" value="100"/>
-    <transform name="to_world"><lookat origin="0, 1, 3.9" target="0, 1, 0" up="0, 1, 0"/><scale value="$s"/></transform>
+    <float name="near_clip" value="$near"/><float name="far_clip" value="$far"/>
+    <transform name="to_world"><lookat origin="0, $s, $z" target="0, $s, 0" up="0, 1, 0"/></transform>
     <film type="hdrfilm"><integer name="width" value="64"/><integer name="height" value="64"/><rfilter type="box"/></film>
     <sampler type="independent"><integer name="sample_count" value="8"/></sampler>
 </sensor>)";
     std::string xml =
-        "<scene version=\"3.0.0\">\n<default name=\"s\" value=\"1\"/>\n"
+        "<scene version=\"3.0.0\">\n<default name=\"s\" value=\"1\"/><default name=\"z\" "
+        "value=\"3.9\"/>\n<default name=\"near\" value=\"0.01\"/><default name=\"far\" "
+        "value=\"100\"/>\n"
         "<integrator type=\"path\"><integer name=\"max_depth\" value=\"5\"/></integrator>" +
         body + "\n</scene>";
     return xml;
@@ -44,7 +46,11 @@ std::string box() {
 
 Image render_scaled(double s) {
     ParserOptions opts;
+    // A camera must not scale (as in Mitsuba): its position and clip planes scale instead.
     opts.defines["s"] = fmt::format("{:.9g}", s);
+    opts.defines["z"] = fmt::format("{:.9g}", 3.9 * s);
+    opts.defines["near"] = fmt::format("{:.9g}", 0.01 * s);
+    opts.defines["far"] = fmt::format("{:.9g}", 100 * s);
     return test::render_string(box(), 0, opts);
 }
 
