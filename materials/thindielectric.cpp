@@ -27,9 +27,7 @@ public:
                                         Point2f) const override {
         BSDFSample bs;
         if (si.wi.z == 0) return {bs, {}};
-        // Both faces of the slab see the same interface from outside.
-        float r = fresnel_dielectric(std::abs(si.wi.z), m_eta).reflectance;
-        r = 2 * r / (1 + r);
+        float r = slab_reflectance(si);
         // Choose the lobe by its weight, so that the sample weight is the tint alone.
         if (u1 < r) {
             bs.wo = reflect(si.wi);
@@ -44,6 +42,12 @@ public:
         return {bs, m_transmittance->eval(si)};
     }
 
+    /// What a volumetric shadow ray lets through: the null lobe's expected weight, (1 - R')
+    /// times the tint, as Mitsuba's thindielectric reports.
+    Color eval_null_transmission(const SurfaceInteraction &si) const override {
+        return m_transmittance->eval(si) * (1 - slab_reflectance(si));
+    }
+
     Color eval(const BSDFContext &, const SurfaceInteraction &, Vector3f) const override {
         return {};
     }
@@ -52,6 +56,12 @@ public:
     }
 
 private:
+    /// R' of the slab for light arriving along si.wi; both faces see the interface from outside.
+    float slab_reflectance(const SurfaceInteraction &si) const {
+        float r = fresnel_dielectric(std::abs(si.wi.z), m_eta).reflectance;
+        return 2 * r / (1 + r);
+    }
+
     float m_eta;
     std::shared_ptr<Texture> m_reflectance, m_transmittance;
 };

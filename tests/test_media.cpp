@@ -163,7 +163,8 @@ TEST(Homogeneous, SpectralMisLowersTheNoiseOfAChromaticMedium) {
     Image plain = test::render_string(slab_scene(medium, VolPath, 256));
     Image mis = test::render_string(slab_scene(medium, integrator_element("volpathmis"), 256));
     for (int c = 0; c < 3; ++c) {
-        double se_plain = test::channel_mean(plain, c).second, se_mis = test::channel_mean(mis, c).second;
+        double se_plain = test::channel_mean(plain, c).second,
+               se_mis = test::channel_mean(mis, c).second;
         EXPECT_GT(se_plain * se_plain, 4 * se_mis * se_mis) << "channel " << c;
     }
 }
@@ -209,28 +210,35 @@ TEST(Homogeneous, SensorMediumAndShadowRaysAttenuate) {
         }
 }
 
-// A half-opaque mask between a white floor and the sky: volpath's shadow rays cross it with
-// its null transmission (1 - opacity, as Mitsuba's mask reports), which the MIS weight of
-// light found through its holes assumes. A mask that blocks shadow rays, as before, made the
-// floor 15% dark (0.220 against 0.259).
-TEST(Homogeneous, VolpathShadowRaysCrossMasksAsPathSees) {
-    auto mean = [](const std::string &integrator) {
-        Image img = test::render_string(test::scene_xml(R"(
-            <shape type="rectangle"><transform name="to_world"><scale value="5"/></transform>
-                <bsdf type="diffuse"><rgb name="reflectance" value="1"/></bsdf></shape>
-            <shape type="rectangle"><transform name="to_world"><scale value="5"/><translate z="1"/></transform>
-                <bsdf type="mask"><float name="opacity" value="0.5"/>
-                    <bsdf type="diffuse"><rgb name="reflectance" value="0"/></bsdf></bsdf></shape>
-            <emitter type="constant"><rgb name="radiance" value="1"/></emitter>)",
-                                                        8, 512,
-                                                        "<integrator type=\"" + integrator +
-                                                            "\"><integer name=\"max_depth\" "
-                                                            "value=\"4\"/></integrator>"));
-        return test::channel_mean(img, 0);
-    };
-    auto [path, path_se] = mean("path");
-    auto [vol, vol_se] = mean("volpath");
-    EXPECT_NEAR(vol, path, 4 * std::hypot(path_se, vol_se));
+// A half-opaque mask, or a thin glass pane, between a white floor and the sky: the volumetric
+// integrators' shadow rays cross it with its null transmission (1 - opacity, or the pane's
+// 1 - R', as Mitsuba's report), which the MIS weight of light found through it assumes.
+// Shadow rays that it blocks, as before, made the floor 15% dark behind the mask. Full depth:
+// path counts a null interaction as a bounce, as Mitsuba's does, and volpath does not.
+TEST(Homogeneous, VolumeShadowRaysCrossNullLobesAsPathSees) {
+    const std::string mask = R"(<bsdf type="mask"><float name="opacity" value="0.5"/>
+        <bsdf type="diffuse"><rgb name="reflectance" value="0"/></bsdf></bsdf>)";
+    const std::string pane =
+        R"(<bsdf type="thindielectric"><float name="int_ior" value="2"/></bsdf>)";
+    for (const std::string &occluder : {mask, pane}) {
+        auto mean = [&](const std::string &integrator) {
+            Image img = test::render_string(test::scene_xml(
+                R"(<shape type="rectangle"><transform name="to_world"><scale value="5"/></transform>
+                    <bsdf type="diffuse"><rgb name="reflectance" value="1"/></bsdf></shape>
+                <shape type="rectangle"><transform name="to_world"><scale value="5"/><translate z="1"/></transform>)" +
+                    occluder + R"(</shape>
+                <emitter type="constant"><rgb name="radiance" value="1"/></emitter>)",
+                8, 512,
+                "<integrator type=\"" + integrator +
+                    "\"><integer name=\"max_depth\" value=\"-1\"/></integrator>"));
+            return test::channel_mean(img, 0);
+        };
+        auto [path, path_se] = mean("path");
+        for (const char *integrator : {"volpath", "volpathmis"}) {
+            auto [vol, vol_se] = mean(integrator);
+            EXPECT_NEAR(vol, path, 4 * std::hypot(path_se, vol_se)) << integrator << occluder;
+        }
+    }
 }
 
 // White furnaces: a sphere of scattering, non-absorbing medium under a uniform sky of radiance
