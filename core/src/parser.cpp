@@ -10,6 +10,7 @@
 
 #include <charconv>
 #include <fstream>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -176,6 +177,8 @@ private:
             if (shape->emitter() && !(shape->surface_area() > 0))
                 throw Error("this shape carries an emitter but has zero surface area", f.loc(n),
                             type);
+            if (shape->bsdf()->bssrdf() && !m_subsurface)
+                m_subsurface = Subsurface{f.loc(n), type, shape->bsdf()->plugin_name()};
         }
         if (!id.empty()) {
             if (m_ids.count(id)) throw Error(fmt::format("id '{}' is used twice", id), f.loc(n));
@@ -327,6 +330,14 @@ private:
         if (!m_scene.sensor)
             m_scene.sensor = std::static_pointer_cast<Sensor>(
                 reg.create("perspective", PluginKind::Sensor, Properties("perspective", loc)));
+        // Every scene passes here with its final integrator: one that ignores BSSRDFs would
+        // render the material as its bare boundary (a clear dielectric) without a word.
+        if (m_subsurface && !m_scene.integrator->supports_subsurface())
+            throw Error(fmt::format("integrator '{}' does not render subsurface scattering (bsdf "
+                                    "'{}' of this {}); use path",
+                                    m_scene.integrator->plugin_name(), m_subsurface->bsdf,
+                                    m_subsurface->shape),
+                        m_subsurface->loc);
         Sampler &s = m_scene.sensor->sampler();
         if (m_opts.spp >= 0) s.set_sample_count(uint32_t(m_opts.spp));
         if (m_opts.seed >= 0) s.set_seed(uint64_t(m_opts.seed));
@@ -342,6 +353,12 @@ private:
     std::vector<fs::path> m_including;
     std::vector<std::unique_ptr<File>> m_files;
     std::shared_ptr<BSDF> m_default_bsdf[2];
+    /// The first shape whose material has a BSSRDF, for the integrator's refusal.
+    struct Subsurface {
+        SourceLocation loc;
+        std::string shape, bsdf;
+    };
+    std::optional<Subsurface> m_subsurface;
     SceneObjects m_scene;
     int m_integrator_depth = 0;
 };

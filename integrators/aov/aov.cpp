@@ -63,6 +63,10 @@ public:
     Transport transport() const override {
         return m_nested ? m_nested->transport() : Transport::Full;
     }
+    /// Without a nested integrator no light is transported, so a BSSRDF changes nothing.
+    bool supports_subsurface() const override {
+        return !m_nested || m_nested->supports_subsurface();
+    }
     void preprocess(const Scene &scene) override {
         if (m_nested) m_nested->preprocess(scene);
     }

@@ -25,6 +25,7 @@ public:
     }
 
     Transport transport() const override { return m_any->transport(); }
+    bool supports_subsurface() const override { return m_any->supports_subsurface(); }
     void preprocess(const Scene &scene) override { m_any->preprocess(scene); }
     RenderStats render(const Scene &scene, const RenderOptions &opts) override {
         if (m_nested) return SamplingIntegrator::render(scene, opts);

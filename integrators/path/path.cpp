@@ -35,6 +35,8 @@ class PathIntegrator final : public MonteCarloIntegrator {
 public:
     explicit PathIntegrator(const Properties &props) : MonteCarloIntegrator(props) {}
 
+    bool supports_subsurface() const override { return true; }
+
     Color Li(const Scene &scene, Sampler &sampler, const Ray &primary) const override {
         if (m_max_depth == 0) return {};
         Ray ray = primary;

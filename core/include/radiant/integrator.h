@@ -46,6 +46,10 @@ public:
     PluginKind kind() const override { return Kind; }
 
     virtual Transport transport() const { return Transport::Full; }
+    /// Whether it renders materials with a BSSRDF (`BSDF::bssrdf()`) by their subsurface
+    /// transport. False by default: an integrator that ignores the BSSRDF would render such a
+    /// material as its bare boundary (a clear dielectric), so the parser refuses the scene.
+    virtual bool supports_subsurface() const { return false; }
     /// Work done once before rendering (photon maps, radiosity solutions); nothing by default.
     virtual void preprocess(const Scene &scene) {}
     /// Renders the scene's sensor into its film.

@@ -14,7 +14,7 @@
 namespace radiant {
 
 /// Bumped whenever an interface in core/include changes in a way that breaks plugins.
-constexpr int PluginAbiVersion = 3;
+constexpr int PluginAbiVersion = 4;
 
 using PluginFactory = ObjectPtr (*)(const Properties &);
 
