@@ -84,6 +84,17 @@ set_target_properties(test_sppm_badkernel PROPERTIES OUTPUT_NAME sppm_badkernel 
   SUFFIX ".so" CXX_VISIBILITY_PRESET hidden
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests/plugins/broken)
 
+# The photon mapper with the BSSRDF's Sp / pdf weight 10% low.
+add_library(test_photonmapper_lowsp MODULE ${PROJECT_SOURCE_DIR}/integrators/photon/photonmapper.cpp
+  ${PROJECT_SOURCE_DIR}/integrators/photon/photons.cpp
+  ${PROJECT_SOURCE_DIR}/integrators/photon/photon_map.cpp)
+target_link_libraries(test_photonmapper_lowsp PRIVATE radiant::core TBB::tbb)
+target_compile_definitions(test_photonmapper_lowsp PRIVATE RADIANT_PLUGIN_NAME="photonmapper_lowsp"
+  RADIANT_TEST_SP_SCALE=0.9f)
+set_target_properties(test_photonmapper_lowsp PROPERTIES OUTPUT_NAME photonmapper_lowsp PREFIX ""
+  SUFFIX ".so" CXX_VISIBILITY_PRESET hidden
+  LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests/plugins/broken)
+
 add_library(radiant-testlib STATIC common.cpp)
 target_link_libraries(radiant-testlib PUBLIC radiant::core radiant-check GTest::gtest Boost::headers)
 target_include_directories(radiant-testlib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
@@ -146,6 +157,7 @@ radiant_test(test_volumes)
 radiant_test(test_heterogeneous)
 radiant_test(test_subsurface)
 radiant_test(test_subsurface_rough)
+radiant_test(test_subsurface_photon)
 radiant_test(test_radiosity)
 # The radiosity tests call the mesher, form factors and solvers directly.
 target_sources(test_radiosity PRIVATE

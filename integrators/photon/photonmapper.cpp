@@ -7,6 +7,17 @@
 // at x by their last smooth vertex before x (none and no bounce / none after delta bounces /
 // y), so nothing is counted twice. Radiance estimates use the lookup_size nearest photons
 // within a maximum radius and an Epanechnikov kernel.
+//
+// Materials with a BSSRDF (radiant/bssrdf.h): photons are stored where they arrive at the
+// boundary from outside, and those it transmits go on from an exit point that the BSSRDF
+// samples (photons.cpp). A camera path (or final-gather ray) that samples the boundary's
+// transmission at x_o moves to a point x_i sampled the same way, its weight taking the
+// boundary's transmission (1 - F at x_o, in expectation) and Sp(x_o, x_i) / pdf. What it
+// still needs is the integral over wi of Sw(wi) L_in(x_i, wi) cos: reflected radiance at x_i
+// with exit_bsdf() as the BSDF, estimated from the photons incident at x_i (and direct light
+// by emitter sampling, caustics and final gathering, as at any smooth surface). So the stored
+// photons count the light arriving at the surface, never what the BSSRDF did with it, and
+// S = (1 - F) Sp Sw is applied once, split between the camera weight and the estimate.
 #include "kernels.h"
 #include "photon_map.h"
 #include "photons.h"
@@ -55,6 +66,8 @@ public:
         m_rr_depth = uint32_t(rr_depth);
     }
 
+    bool supports_subsurface() const override { return true; }
+
     void preprocess(const Scene &scene) override {
         EmitterTable emitters(scene);
         // Lookup radii are relative to the scene's size, as in Mitsuba 0.6.
@@ -87,11 +100,17 @@ public:
             if (const Emitter *em = si.emitter()) L += path.beta * em->eval(si);
             if (depth + 1 > m_max_depth) break;
             const BSDF *bsdf = si.bsdf();
-            if (bsdf->flags() & Smooth) L += path.beta * smooth_radiance(scene, sampler, si, depth);
+            if (bsdf->flags() & Smooth)
+                L += path.beta * smooth_radiance(scene, sampler, si, *bsdf, depth);
             if (!(bsdf->flags() & Delta)) break;
             // Delta lobes by recursion: one sampled lobe (its Fresnel share picks it); a
-            // smooth sample ends the path, its lobes being estimated above.
-            if (!continue_delta(*bsdf, si, sampler, depth, m_rr_depth, path)) break;
+            // smooth sample ends the path, its lobes being estimated above. Through a BSSRDF's
+            // boundary, the light leaving the exit point.
+            Step step = continue_boundary(scene, *bsdf, si, sampler, depth, m_rr_depth, path);
+            if (step == Step::Subsurface)
+                L += path.beta *
+                     smooth_radiance(scene, sampler, si, bsdf->bssrdf()->exit_bsdf(), depth);
+            if (step != Step::Delta) break;
         }
         return L;
     }
@@ -140,10 +159,10 @@ private:
         return map;
     }
 
-    /// Light leaving smooth surface `si`, reached after `depth` segments from the camera.
+    /// Light that the smooth lobes of `bsdf` send from `si`, reached after `depth` segments
+    /// from the camera.
     Color smooth_radiance(const Scene &scene, Sampler &sampler, const SurfaceInteraction &si,
-                          uint32_t depth) const {
-        const BSDF &bsdf = *si.bsdf();
+                          const BSDF &bsdf, uint32_t depth) const {
         const BSDFContext ctx;
         Color L;
         // Direct light (paths of depth + 1 segments, within max_depth by the caller).
@@ -154,14 +173,15 @@ private:
             if (!w.is_black()) direct += w * bsdf.eval(ctx, si, si.to_local(ds.d));
         }
         if (nd > 0) L += direct / float(nd);
-        if (m_caustic) L += estimate(*m_caustic, si, m_caustic_r2, m_max_depth - depth, false);
+        if (m_caustic)
+            L += estimate(*m_caustic, si, bsdf, m_caustic_r2, m_max_depth - depth, false);
         if (!m_global) return L;
 
         uint32_t gathers = depth > 1                ? 0
                            : bsdf.flags() & Diffuse ? m_gather_samples
                                                     : m_glossy_samples;
         if (gathers == 0)
-            return L + estimate(*m_global, si, m_global_r2, m_max_depth - depth, true);
+            return L + estimate(*m_global, si, bsdf, m_global_r2, m_max_depth - depth, true);
         Color indirect;
         for (uint32_t g = 0; g < gathers; ++g) {
             float u1 = sampler.next_1d();
@@ -181,12 +201,20 @@ private:
             if (!si.is_valid()) break;
             const BSDF *bsdf = si.bsdf();
             if (bsdf->flags() & Smooth)
-                L += beta * estimate(*m_global, si, m_global_r2, m_max_depth - depth, false);
+                L += beta * estimate(*m_global, si, *bsdf, m_global_r2, m_max_depth - depth, false);
             if (!(bsdf->flags() & Delta)) break;
             float u1 = sampler.next_1d();
             auto [bs, w] = bsdf->sample({}, si, u1, sampler.next_2d());
             if (w.is_black() || !(bs.sampled_flags & Delta)) break;
             beta *= w;
+            if (enters_subsurface(*bsdf, bs.sampled_flags)) {
+                BSSRDFSample exit = subsurface_exit(scene, *bsdf, si, bs.sampled_flags, sampler);
+                if (!exit.weight.is_black())
+                    L += beta * exit.weight *
+                         estimate(*m_global, exit.si, bsdf->bssrdf()->exit_bsdf(), m_global_r2,
+                                  m_max_depth - depth, false);
+                break;
+            }
             ray = si.spawn_ray(si.to_world(bs.wo));
             if (depth >= m_rr_depth) {
                 float q = std::min(beta.max_value(), 0.95f);
@@ -197,10 +225,11 @@ private:
         return L;
     }
 
-    /// Reflected radiance at `si` from the photons of `map` with at most `max_photon_depth`
-    /// segments (only those that bounced off a smooth surface before when `indirect_only`).
-    Color estimate(const PhotonMap &map, const SurfaceInteraction &si, float r2_max,
-                   uint32_t max_photon_depth, bool indirect_only) const {
+    /// Radiance that `bsdf` reflects at `si` from the photons of `map` with at most
+    /// `max_photon_depth` segments (only those that bounced off a smooth surface before when
+    /// `indirect_only`).
+    Color estimate(const PhotonMap &map, const SurfaceInteraction &si, const BSDF &bsdf,
+                   float r2_max, uint32_t max_photon_depth, bool indirect_only) const {
         thread_local std::vector<PhotonMap::Neighbour> found;
         found.resize(m_lookup_size);
         size_t k = map.nearest(si.p, m_lookup_size, r2_max, found.data());
@@ -208,7 +237,6 @@ private:
         // Jensen's radius: the k-th nearest photon's distance when the lookup filled up.
         float r2 = k == m_lookup_size ? found[k - 1].d2 : r2_max;
         if (!std::isnormal(r2) || !std::isnormal(Pi * r2)) return {};
-        const BSDF &bsdf = *si.bsdf();
         Vector3f n = normal_towards(si, si.to_world(si.wi));
         Color sum;
         for (size_t j = 0; j < k; ++j) {

@@ -111,7 +111,10 @@ void trace_photon(const Scene &scene, const EmitterTable &emitters, const TraceO
         if (!si.is_valid()) return;
         const BSDF *bsdf = si.bsdf();
         Vector3f wi = -ray.d;
-        if (bsdf->flags() & Smooth) {
+        // A photon that reaches a material with a BSSRDF is stored as it arrives, before the
+        // boundary decides on it: the camera pass estimates the light leaving an exit point
+        // x from the photons incident at x (see photonmapper.cpp), as at a diffuse surface.
+        if ((bsdf->flags() & Smooth) || bsdf->bssrdf()) {
             bool caustic = specular_chain && depth > 1;
             if (!opts.caustic_only || caustic) {
                 PhotonRecord r;
@@ -130,15 +133,32 @@ void trace_photon(const Scene &scene, const EmitterTable &emitters, const TraceO
         auto [bs, w] = bsdf->sample(ctx, si, u1, sampler.next_2d());
         if (w.is_black() || !(bs.pdf > 0)) return;
         bool delta = bs.sampled_flags & Delta;
-        if (opts.caustic_only && !delta) return;
-        specular_chain = specular_chain && delta;
-        // Shading normals make the adjoint BSDF differ from the radiance one by
-        // |wi.ng wo.ns| / |wi.ns wo.ng| (Veach 1997, 5.3); the BSDFs leave it to light tracing.
         Vector3f wo = si.to_world(bs.wo);
-        float num = absdot(wi, si.n) * std::abs(bs.wo.z),
-              den = absdot(wo, si.n) * std::abs(si.wi.z);
-        if (!(den > 0)) return;
-        w *= num / den;
+        if (enters_subsurface(*bsdf, bs.sampled_flags)) {
+            // Into the material: it leaves at an exit point (weight Sp / pdf) in a direction
+            // the exit term samples; a diffuse event, which ends a caustic path.
+            if (opts.caustic_only) return;
+            BSSRDFSample exit = subsurface_exit(scene, *bsdf, si, bs.sampled_flags, sampler);
+            if (exit.weight.is_black()) return;
+            si = exit.si;
+            u1 = sampler.next_1d();
+            auto [es, ew] = bsdf->bssrdf()->exit_bsdf().sample(ctx, si, u1, sampler.next_2d());
+            if (ew.is_black() || !(es.pdf > 0)) return;
+            // Flux leaves per geometric projection, the exit term's cosine is the shading one.
+            wo = si.to_world(es.wo);
+            w *= exit.weight * ew * (absdot(wo, si.n) / std::abs(es.wo.z));
+            delta = false;
+        } else {
+            if (opts.caustic_only && !delta) return;
+            // Shading normals make the adjoint BSDF differ from the radiance one by
+            // |wi.ng wo.ns| / |wi.ns wo.ng| (Veach 1997, 5.3); the BSDFs leave it to light
+            // tracing.
+            float num = absdot(wi, si.n) * std::abs(bs.wo.z),
+                  den = absdot(wo, si.n) * std::abs(si.wi.z);
+            if (!(den > 0)) return;
+            w *= num / den;
+        }
+        specular_chain = specular_chain && delta;
         if (depth >= opts.rr_depth) {
             // Survive with the probability the BSDF keeps: photons keep roughly equal power.
             float q = std::min(w.max_value(), 0.95f);
@@ -182,10 +202,11 @@ PhotonBatch trace_photons(const Scene &scene, const EmitterTable &emitters,
     return batch;
 }
 
-bool continue_delta(const BSDF &bsdf, const SurfaceInteraction &si, Sampler &sampler,
-                    uint32_t depth, uint32_t rr_depth, CameraPath &path) {
-    float u1 = sampler.next_1d();
-    auto [bs, w] = bsdf.sample({}, si, u1, sampler.next_2d());
+namespace {
+
+/// Continues `path` along the delta lobe sample (bs, w) of continue_delta.
+bool follow_delta(const SurfaceInteraction &si, const BSDFSample &bs, Color w, Sampler &sampler,
+                  uint32_t depth, uint32_t rr_depth, CameraPath &path) {
     if (w.is_black() || !(bs.sampled_flags & Delta)) return false;
     path.beta *= w;
     path.eta *= bs.eta;
@@ -197,6 +218,43 @@ bool continue_delta(const BSDF &bsdf, const SurfaceInteraction &si, Sampler &sam
         path.beta = path.beta / q;
     }
     return true;
+}
+
+} // namespace
+
+bool continue_delta(const BSDF &bsdf, const SurfaceInteraction &si, Sampler &sampler,
+                    uint32_t depth, uint32_t rr_depth, CameraPath &path) {
+    float u1 = sampler.next_1d();
+    auto [bs, w] = bsdf.sample({}, si, u1, sampler.next_2d());
+    return follow_delta(si, bs, w, sampler, depth, rr_depth, path);
+}
+
+BSSRDFSample subsurface_exit(const Scene &scene, const BSDF &bsdf, const SurfaceInteraction &si,
+                             uint32_t sampled_flags, Sampler &sampler) {
+    if (!enters_subsurface(bsdf, sampled_flags)) return {};
+    float u1 = sampler.next_1d();
+    BSSRDFSample exit = bsdf.bssrdf()->sample(scene, si, u1, sampler.next_2d());
+    exit.si.wi = Vector3f(0, 0, 1);
+#ifdef RADIANT_TEST_SP_SCALE
+    // Built only into `photonmapper_lowsp`: a deliberate error for tests/test_subsurface_photon.
+    exit.weight = exit.weight * RADIANT_TEST_SP_SCALE;
+#endif
+    return exit;
+}
+
+Step continue_boundary(const Scene &scene, const BSDF &bsdf, SurfaceInteraction &si,
+                       Sampler &sampler, uint32_t depth, uint32_t rr_depth, CameraPath &path) {
+    float u1 = sampler.next_1d();
+    auto [bs, w] = bsdf.sample({}, si, u1, sampler.next_2d());
+    if (enters_subsurface(bsdf, bs.sampled_flags)) {
+        if (w.is_black()) return Step::End;
+        BSSRDFSample exit = subsurface_exit(scene, bsdf, si, bs.sampled_flags, sampler);
+        if (exit.weight.is_black()) return Step::End;
+        path.beta *= w * exit.weight;
+        si = exit.si;
+        return Step::Subsurface;
+    }
+    return follow_delta(si, bs, w, sampler, depth, rr_depth, path) ? Step::Delta : Step::End;
 }
 
 } // namespace radiant::photon

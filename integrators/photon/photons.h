@@ -3,6 +3,7 @@
 #pragma once
 
 #include "radiant/bsdf.h"
+#include "radiant/bssrdf.h"
 #include "radiant/discrete.h"
 #include "radiant/sampler.h"
 #include "radiant/scene.h"
@@ -16,7 +17,7 @@ namespace radiant::photon {
 uint32_t encode_direction(Vector3f d);
 Vector3f decode_direction(uint32_t bits);
 
-/// A photon stored at a surface with a smooth (non-delta) BSDF lobe.
+/// A photon stored at a surface with a smooth (non-delta) BSDF lobe or a BSSRDF, as it arrived.
 struct PhotonRecord {
     Point3f p;
     /// Flux carried (for one emitted photon; estimates divide by the photons emitted).
@@ -103,6 +104,28 @@ struct CameraPath {
 /// ends: a smooth or failed sample (the smooth lobes are estimated by the caller), or roulette.
 bool continue_delta(const BSDF &bsdf, const SurfaceInteraction &si, Sampler &sampler,
                     uint32_t depth, uint32_t rr_depth, CameraPath &path);
+
+/// How `continue_boundary` went on.
+enum class Step { End, Delta, Subsurface };
+
+/// continue_delta for a BSDF that may have a BSSRDF: a sampled transmission into it moves
+/// `si` to an exit point sampled by the BSSRDF (si.wi along its normal), path.beta taking the
+/// boundary's weight and Sp / pdf, and returns Subsurface: the caller estimates the light
+/// leaving there with the BSSRDF's exit_bsdf().
+Step continue_boundary(const Scene &scene, const BSDF &bsdf, SurfaceInteraction &si,
+                       Sampler &sampler, uint32_t depth, uint32_t rr_depth, CameraPath &path);
+
+/// Whether a sample of `bsdf` with `sampled_flags` transmitted into a BSSRDF.
+inline bool enters_subsurface(const BSDF &bsdf, uint32_t sampled_flags) {
+    return bsdf.bssrdf() &&
+           (sampled_flags & (DiffuseTransmission | GlossyTransmission | DeltaTransmission));
+}
+
+/// The BSSRDF's exit point for light that `bsdf`'s boundary transmitted at `si` (a sample with
+/// `sampled_flags`), or a zero weight when there is no BSSRDF, the sample did not transmit, or
+/// the probe found no exit.
+BSSRDFSample subsurface_exit(const Scene &scene, const BSDF &bsdf, const SurfaceInteraction &si,
+                             uint32_t sampled_flags, Sampler &sampler);
 
 /// The geometric normal at `si` turned towards world direction `w`.
 inline Vector3f normal_towards(const SurfaceInteraction &si, Vector3f w) {
