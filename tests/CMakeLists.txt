@@ -74,26 +74,22 @@ target_compile_definitions(test_homogeneous_padded PRIVATE
 set_target_properties(test_homogeneous_padded PROPERTIES OUTPUT_NAME homogeneous_padded PREFIX ""
   SUFFIX ".so" CXX_VISIBILITY_PRESET hidden
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests/plugins/reference)
+# Broken variants of a photon integrator (integrators/photon/SOURCE.cpp with the shared photon
+# code and one definition) into tests/plugins/broken/NAME.so.
+function(radiant_photon_variant source name define)
+  add_library(test_${name} MODULE ${PROJECT_SOURCE_DIR}/integrators/photon/${source}.cpp
+    ${PROJECT_SOURCE_DIR}/integrators/photon/photons.cpp
+    ${PROJECT_SOURCE_DIR}/integrators/photon/photon_map.cpp)
+  target_link_libraries(test_${name} PRIVATE radiant::core TBB::tbb)
+  target_compile_definitions(test_${name} PRIVATE RADIANT_PLUGIN_NAME="${name}" ${define})
+  set_target_properties(test_${name} PROPERTIES OUTPUT_NAME ${name} PREFIX "" SUFFIX ".so"
+    CXX_VISIBILITY_PRESET hidden LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests/plugins/broken)
+endfunction()
 # SPPM with its density-estimation kernel's normalisation 10% too large.
-add_library(test_sppm_badkernel MODULE ${PROJECT_SOURCE_DIR}/integrators/photon/sppm.cpp
-  ${PROJECT_SOURCE_DIR}/integrators/photon/photons.cpp)
-target_link_libraries(test_sppm_badkernel PRIVATE radiant::core TBB::tbb)
-target_compile_definitions(test_sppm_badkernel PRIVATE RADIANT_PLUGIN_NAME="sppm_badkernel"
-  RADIANT_TEST_KERNEL_SCALE=1.1f)
-set_target_properties(test_sppm_badkernel PROPERTIES OUTPUT_NAME sppm_badkernel PREFIX ""
-  SUFFIX ".so" CXX_VISIBILITY_PRESET hidden
-  LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests/plugins/broken)
-
-# The photon mapper with the BSSRDF's Sp / pdf weight 10% low.
-add_library(test_photonmapper_lowsp MODULE ${PROJECT_SOURCE_DIR}/integrators/photon/photonmapper.cpp
-  ${PROJECT_SOURCE_DIR}/integrators/photon/photons.cpp
-  ${PROJECT_SOURCE_DIR}/integrators/photon/photon_map.cpp)
-target_link_libraries(test_photonmapper_lowsp PRIVATE radiant::core TBB::tbb)
-target_compile_definitions(test_photonmapper_lowsp PRIVATE RADIANT_PLUGIN_NAME="photonmapper_lowsp"
-  RADIANT_TEST_SP_SCALE=0.9f)
-set_target_properties(test_photonmapper_lowsp PROPERTIES OUTPUT_NAME photonmapper_lowsp PREFIX ""
-  SUFFIX ".so" CXX_VISIBILITY_PRESET hidden
-  LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests/plugins/broken)
+radiant_photon_variant(sppm sppm_badkernel RADIANT_TEST_KERNEL_SCALE=1.1f)
+# Both photon integrators with the BSSRDF's Sp / pdf weight 10% low.
+radiant_photon_variant(photonmapper photonmapper_lowsp RADIANT_TEST_SP_SCALE=0.9f)
+radiant_photon_variant(sppm sppm_lowsp RADIANT_TEST_SP_SCALE=0.9f)
 
 add_library(radiant-testlib STATIC common.cpp)
 target_link_libraries(radiant-testlib PUBLIC radiant::core radiant-check GTest::gtest Boost::headers)

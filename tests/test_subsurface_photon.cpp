@@ -1,8 +1,8 @@
 // Subsurface scattering beyond `path`: integrators that do not render BSSRDFs refuse them
-// (the wrappers answer for their nested integrator), and `photonmapper`, which moves photons and
-// camera paths to the BSSRDF's exit points, agrees with `path` (the established estimator of
-// the same model) on scenes/validation/sss-dipole.xml, while a build whose Sp weight is 10%
-// low (`photonmapper_lowsp`) is rejected by the same bound.
+// (the wrappers answer for their nested integrator), and `photonmapper` and `sppm`, which move
+// photons and camera paths to the BSSRDF's exit points, agree with `path` (the established
+// estimator of the same model) on scenes/validation/sss-dipole.xml, while builds whose Sp
+// weight is 10% low (`photonmapper_lowsp`, `sppm_lowsp`) are rejected by the same bounds.
 #include "common.h"
 #include "radiant/error.h"
 #include "radiant/plugin.h"
@@ -67,11 +67,17 @@ Image render_dipole(const std::string &integrator, int spp) {
 }
 
 /// The largest relative deviation of the region means of `integrator`'s render from `ref`.
-double deviation(const std::string &integrator, const std::array<double, 3> &ref) {
-    std::array<double, 3> m = region_means(render_dipole(integrator, 64));
+double deviation(const std::string &integrator, int spp, const std::array<double, 3> &ref) {
+    std::array<double, 3> m = region_means(render_dipole(integrator, spp));
     double worst = 0;
     for (int r = 0; r < 3; ++r) worst = std::max(worst, std::abs(m[r] / ref[r] - 1));
     return worst;
+}
+
+std::string sppm(const std::string &type) {
+    return fmt::format(R"(<integrator type="{}"><integer name="photon_count" value="100000"/>
+        <float name="initial_radius" value="0.5"/></integrator>)",
+                       type);
 }
 
 std::string photon_mapper(const std::string &type) {
@@ -81,16 +87,35 @@ std::string photon_mapper(const std::string &type) {
                        type);
 }
 
+/// `path` at 4096 spp, rendered once for both tests.
+const std::array<double, 3> &path_reference() {
+    static const std::array<double, 3> ref =
+        region_means(render_dipole(R"(<integrator type="path"/>)", 4096));
+    return ref;
+}
+
+/// Deviations of `type` and of its `_lowsp` test build, printed.
+std::pair<double, double> deviations(std::string (*integrator)(const std::string &),
+                                     const std::string &type, int spp) {
+    double good = deviation(integrator(type), spp, path_reference());
+    PluginRegistry::instance().set_search_path({RADIANT_TEST_PLUGINS "/broken"});
+    double low_sp = deviation(integrator(type + "_lowsp"), spp, path_reference());
+    PluginRegistry::instance().set_search_path({});
+    fmt::print("  {} {:.4f}, {}_lowsp {:.4f}\n", type, good, type, low_sp);
+    return {good, low_sp};
+}
+
 } // namespace
 
 TEST(SubsurfaceIntegrators, OnlyThoseThatRenderTheBssrdfAcceptIt) {
     EXPECT_EQ(refusal(R"(<integrator type="path"/>)"), "");
     EXPECT_EQ(refusal(R"(<integrator type="photonmapper"/>)"), "");
+    EXPECT_EQ(refusal(R"(<integrator type="sppm"/>)"), "");
     EXPECT_EQ(refusal(R"(<integrator type="moment"><integrator type="path"/></integrator>)"), "");
     EXPECT_EQ(
         refusal(R"(<integrator type="aov"><string name="aovs" value="d:depth"/></integrator>)"),
         "");
-    for (const char *type : {"whitted", "direct", "volpath", "sppm", "ptracer"})
+    for (const char *type : {"whitted", "direct", "volpath", "volpathmis", "ptracer", "radiosity"})
         EXPECT_NE(refusal(fmt::format("<integrator type=\"{}\"/>", type))
                       .find(fmt::format("integrator '{}' does not render subsurface", type)),
                   std::string::npos)
@@ -101,17 +126,17 @@ TEST(SubsurfaceIntegrators, OnlyThoseThatRenderTheBssrdfAcceptIt) {
               std::string::npos);
 }
 
+// The bounds are 1.5 times the largest deviation measured over seeds 1 to 4 (the sphere's
+// mean each time; docs/validation.md, photon mapping); the _lowsp builds' sphere is 7.6% to
+// 11% dark at the same seeds.
 TEST(SubsurfaceIntegrators, PhotonMapperAgreesWithPath) {
-    auto ref = region_means(render_dipole(R"(<integrator type="path"/>)", 4096));
-    // Measured: 1.14% (the sphere, 64 spp on 200k photons); the bound is 1.5 times that.
-    // photonmapper_lowsp's sphere is 9.9% dark.
-    const double bound = 0.017;
-    double good = deviation(photon_mapper("photonmapper"), ref);
-    PluginRegistry::instance().set_search_path({RADIANT_TEST_PLUGINS "/broken"});
-    double low_sp = deviation(photon_mapper("photonmapper_lowsp"), ref);
-    PluginRegistry::instance().set_search_path({});
-    fmt::print("  photonmapper {:.4f}, photonmapper_lowsp {:.4f} (bound {})\n", good, low_sp,
-               bound);
-    EXPECT_LT(good, bound);
-    EXPECT_GT(low_sp, bound);
+    auto [good, low_sp] = deviations(photon_mapper, "photonmapper", 128);
+    EXPECT_LT(good, 0.032);
+    EXPECT_GT(low_sp, 0.032);
+}
+
+TEST(SubsurfaceIntegrators, SPPMAgreesWithPath) {
+    auto [good, low_sp] = deviations(sppm, "sppm", 128);
+    EXPECT_LT(good, 0.027);
+    EXPECT_GT(low_sp, 0.027);
 }

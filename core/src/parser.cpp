@@ -334,7 +334,7 @@ private:
         // render the material as its bare boundary (a clear dielectric) without a word.
         if (m_subsurface && !m_scene.integrator->supports_subsurface())
             throw Error(fmt::format("integrator '{}' does not render subsurface scattering (bsdf "
-                                    "'{}' of this {}); use path or photonmapper",
+                                    "'{}' of this {}); use path, photonmapper or sppm",
                                     m_scene.integrator->plugin_name(), m_subsurface->bsdf,
                                     m_subsurface->shape),
                         m_subsurface->loc);

@@ -202,33 +202,6 @@ PhotonBatch trace_photons(const Scene &scene, const EmitterTable &emitters,
     return batch;
 }
 
-namespace {
-
-/// Continues `path` along the delta lobe sample (bs, w) of continue_delta.
-bool follow_delta(const SurfaceInteraction &si, const BSDFSample &bs, Color w, Sampler &sampler,
-                  uint32_t depth, uint32_t rr_depth, CameraPath &path) {
-    if (w.is_black() || !(bs.sampled_flags & Delta)) return false;
-    path.beta *= w;
-    path.eta *= bs.eta;
-    path.camera_ray = path.camera_ray && (bs.sampled_flags & Null);
-    path.ray = si.spawn_ray(si.to_world(bs.wo));
-    if (depth >= rr_depth) {
-        float q = std::min(path.beta.max_value() * path.eta * path.eta, 0.95f);
-        if (sampler.next_1d() >= q) return false;
-        path.beta = path.beta / q;
-    }
-    return true;
-}
-
-} // namespace
-
-bool continue_delta(const BSDF &bsdf, const SurfaceInteraction &si, Sampler &sampler,
-                    uint32_t depth, uint32_t rr_depth, CameraPath &path) {
-    float u1 = sampler.next_1d();
-    auto [bs, w] = bsdf.sample({}, si, u1, sampler.next_2d());
-    return follow_delta(si, bs, w, sampler, depth, rr_depth, path);
-}
-
 BSSRDFSample subsurface_exit(const Scene &scene, const BSDF &bsdf, const SurfaceInteraction &si,
                              uint32_t sampled_flags, Sampler &sampler) {
     if (!enters_subsurface(bsdf, sampled_flags)) return {};
@@ -236,7 +209,8 @@ BSSRDFSample subsurface_exit(const Scene &scene, const BSDF &bsdf, const Surface
     BSSRDFSample exit = bsdf.bssrdf()->sample(scene, si, u1, sampler.next_2d());
     exit.si.wi = Vector3f(0, 0, 1);
 #ifdef RADIANT_TEST_SP_SCALE
-    // Built only into `photonmapper_lowsp`: a deliberate error for tests/test_subsurface_photon.
+    // Built only into the `_lowsp` test variants: a deliberate error for
+    // tests/test_subsurface_photon.cpp.
     exit.weight = exit.weight * RADIANT_TEST_SP_SCALE;
 #endif
     return exit;
@@ -246,15 +220,25 @@ Step continue_boundary(const Scene &scene, const BSDF &bsdf, SurfaceInteraction 
                        Sampler &sampler, uint32_t depth, uint32_t rr_depth, CameraPath &path) {
     float u1 = sampler.next_1d();
     auto [bs, w] = bsdf.sample({}, si, u1, sampler.next_2d());
+    if (w.is_black()) return Step::End;
     if (enters_subsurface(bsdf, bs.sampled_flags)) {
-        if (w.is_black()) return Step::End;
         BSSRDFSample exit = subsurface_exit(scene, bsdf, si, bs.sampled_flags, sampler);
         if (exit.weight.is_black()) return Step::End;
         path.beta *= w * exit.weight;
         si = exit.si;
         return Step::Subsurface;
     }
-    return follow_delta(si, bs, w, sampler, depth, rr_depth, path) ? Step::Delta : Step::End;
+    if (!(bs.sampled_flags & Delta)) return Step::End;
+    path.beta *= w;
+    path.eta *= bs.eta;
+    path.camera_ray = path.camera_ray && (bs.sampled_flags & Null);
+    path.ray = si.spawn_ray(si.to_world(bs.wo));
+    if (depth >= rr_depth) {
+        float q = std::min(path.beta.max_value() * path.eta * path.eta, 0.95f);
+        if (sampler.next_1d() >= q) return Step::End;
+        path.beta = path.beta / q;
+    }
+    return Step::Delta;
 }
 
 } // namespace radiant::photon

@@ -99,19 +99,15 @@ struct CameraPath {
     bool camera_ray = true;
 };
 
-/// Samples the lobes of `bsdf` at `si` and continues `path` along the sampled lobe if it is a
-/// delta one, with Russian roulette on beta * eta^2 from `rr_depth` on. False when the path
-/// ends: a smooth or failed sample (the smooth lobes are estimated by the caller), or roulette.
-bool continue_delta(const BSDF &bsdf, const SurfaceInteraction &si, Sampler &sampler,
-                    uint32_t depth, uint32_t rr_depth, CameraPath &path);
-
 /// How `continue_boundary` went on.
 enum class Step { End, Delta, Subsurface };
 
-/// continue_delta for a BSDF that may have a BSSRDF: a sampled transmission into it moves
-/// `si` to an exit point sampled by the BSSRDF (si.wi along its normal), path.beta taking the
-/// boundary's weight and Sp / pdf, and returns Subsurface: the caller estimates the light
-/// leaving there with the BSSRDF's exit_bsdf().
+/// Samples the lobes of `bsdf` at `si` and continues `path` along the sampled lobe if it is a
+/// delta one (Delta), with Russian roulette on beta * eta^2 from `rr_depth` on. A sampled
+/// transmission into a BSSRDF moves `si` to an exit point that the BSSRDF samples (si.wi
+/// along its normal), path.beta taking the boundary's weight and Sp / pdf (Subsurface): the
+/// caller estimates the light leaving there with the BSSRDF's exit_bsdf(). End: a smooth or
+/// failed sample (the smooth lobes are estimated by the caller), or roulette.
 Step continue_boundary(const Scene &scene, const BSDF &bsdf, SurfaceInteraction &si,
                        Sampler &sampler, uint32_t depth, uint32_t rr_depth, CameraPath &path);
 

@@ -4,6 +4,10 @@
 // through a hash grid, and shrinks each pixel's radius while keeping its flux consistent:
 // N' = N + alpha M, R'^2 = R^2 N' / (N + M), tau' = (tau + Phi) R'^2 / R^2. The estimate
 // tau / (pi R^2 photons emitted) converges to the path-traced answer as passes grow.
+// Through a BSSRDF's boundary the camera path goes on to an exit point that the BSSRDF
+// samples and leaves its visible point there, with exit_bsdf() as its BSDF: the photons
+// stored as they arrive at that surface then estimate what the BSSRDF sends out of it (the
+// reasoning of photonmapper.cpp).
 #include "kernels.h"
 #include "photons.h"
 
@@ -47,6 +51,8 @@ public:
         m_max_depth = max_depth < 0 ? std::numeric_limits<uint32_t>::max() : uint32_t(max_depth);
         m_rr_depth = uint32_t(rr_depth);
     }
+
+    bool supports_subsurface() const override { return true; }
 
     RenderStats render(const Scene &scene, const RenderOptions &opts) override {
         auto start = Clock::now();
@@ -132,6 +138,9 @@ private:
     /// This pass's camera path end: the first smooth surface, with the path's throughput.
     struct VisiblePoint {
         SurfaceInteraction si;
+        /// The BSDF that the photons around it are weighted with (the shape's own, or the
+        /// exit term of its BSSRDF).
+        const BSDF *bsdf = nullptr;
         Color beta;
         /// Geometric normal on the camera's side.
         Vector3f n;
@@ -227,19 +236,23 @@ private:
             if (smooth && delta) {
                 // Half the paths end here for the smooth lobes, half go on for the delta
                 // lobes (a sampled smooth lobe ends them: it is counted by the first half).
-                if (sampler.next_1d() < 0.5f) return make_vp(si, path.beta * 2, depth);
+                if (sampler.next_1d() < 0.5f) return make_vp(si, *bsdf, path.beta * 2, depth);
                 path.beta *= 2;
             } else if (smooth) {
-                return make_vp(si, path.beta, depth);
+                return make_vp(si, *bsdf, path.beta, depth);
             }
-            if (!continue_delta(*bsdf, si, sampler, depth, m_rr_depth, path)) break;
+            Step step = continue_boundary(scene, *bsdf, si, sampler, depth, m_rr_depth, path);
+            if (step == Step::Subsurface)
+                return make_vp(si, bsdf->bssrdf()->exit_bsdf(), path.beta, depth);
+            if (step != Step::Delta) break;
         }
         return vp;
     }
 
-    static VisiblePoint make_vp(const SurfaceInteraction &si, Color beta, uint32_t depth) {
+    static VisiblePoint make_vp(const SurfaceInteraction &si, const BSDF &bsdf, Color beta,
+                                uint32_t depth) {
         VisiblePoint vp;
-        vp.si = si, vp.beta = beta, vp.depth = depth, vp.valid = true;
+        vp.si = si, vp.bsdf = &bsdf, vp.beta = beta, vp.depth = depth, vp.valid = true;
         vp.n = normal_towards(si, si.to_world(si.wi));
         return vp;
     }
@@ -323,7 +336,7 @@ private:
             const VisiblePoint &vp = vps[i];
             if (squared_norm(ph.p - vp.si.p) >= float(m_pixels[i].r2)) continue;
             if (vp.depth + ph.depth > m_max_depth || dot(pn, vp.n) < 0.5f) continue;
-            Color f = photon_bsdf(*vp.si.bsdf(), vp.si, wp);
+            Color f = photon_bsdf(*vp.bsdf, vp.si, wp);
             if (!f.is_black()) out.emplace_back(i, vp.beta * f * ph.power);
         }
     }
