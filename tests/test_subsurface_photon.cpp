@@ -31,7 +31,7 @@ std::string refusal(const std::string &integrator) {
     return {};
 }
 
-/// scenes/validation/sss-dipole.xml at 32x32 with `integrator` in place of its own.
+/// scenes/validation/sss-dipole.xml with `integrator` in place of its own.
 std::string dipole_scene(const std::string &integrator) {
     std::ifstream in(std::string(RADIANT_SOURCE_DIR) + "/scenes/validation/sss-dipole.xml");
     std::stringstream ss;
@@ -58,7 +58,7 @@ std::array<double, 3> region_means(const Image &img) {
     return sum;
 }
 
-/// scenes/validation/sss-dipole.xml at 32x32 with `integrator` in place of its own.
+/// scenes/validation/sss-dipole.xml with `integrator` in place of its own.
 Image render_dipole(const std::string &integrator, int spp) {
     ParserOptions opts;
     opts.defines = {{"res", "32"}};
@@ -126,9 +126,9 @@ TEST(SubsurfaceIntegrators, OnlyThoseThatRenderTheBssrdfAcceptIt) {
               std::string::npos);
 }
 
-// The bounds are 1.5 times the largest deviation measured over seeds 1 to 4 (the sphere's
-// mean each time; docs/validation.md, photon mapping); the _lowsp builds' sphere is 7.6% to
-// 11% dark at the same seeds.
+// The bounds are 1.5 times the largest deviation measured at the scene's seed and seeds 1 to
+// 4 (the sphere's mean each time; docs/validation.md, photon mapping); the _lowsp builds'
+// sphere is 7.6% to 11% dark at the same seeds.
 TEST(SubsurfaceIntegrators, PhotonMapperAgreesWithPath) {
     auto [good, low_sp] = deviations(photon_mapper, "photonmapper", 128);
     EXPECT_LT(good, 0.032);
