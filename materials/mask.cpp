@@ -17,9 +17,9 @@ public:
         m_nested = std::static_pointer_cast<BSDF>(bsdfs[0]);
         // The pass-through is a Null interaction (no scattering: wo = -wi, eta 1, weight 1), as
         // in Mitsuba: it counts towards max_depth, carries MIS weight 1 to an emitter found
-        // behind it, and keeps a hidden environment hidden. The path tracer's shadow rays see masked
-        // surfaces as opaque (light through the holes comes by BSDF sampling); volpath's cross
-        // them with eval_null_transmission, as Mitsuba's volpath does.
+        // behind it, and keeps a hidden environment hidden. The path tracer's shadow rays see
+        // masked surfaces as opaque (light through the holes comes by BSDF sampling); volpath's
+        // cross them with eval_null_transmission, as Mitsuba's volpath does.
         m_flags = m_nested->flags() | Null;
     }
 
