@@ -7,6 +7,7 @@
 #include "radiant/plugin.h"
 #include "radiant/scene.h"
 #include "stat/bsdf_checks.h"
+#include "stat/medium_checks.h"
 #include "stat/reference_scenes.h"
 
 #include <boost/math/distributions/normal.hpp>
@@ -259,6 +260,10 @@ std::vector<CheckResult> check_plugin(const std::string &name, const PluginCheck
         return check_integrator(name, opts);
     case PluginKind::Emitter:
         return check_emitter(name, opts);
+    case PluginKind::Medium:
+        return check_medium_plugin(name, opts);
+    case PluginKind::PhaseFunction:
+        return check_phase_plugin(name, opts);
     default:
         return {{"checks for this kind of plugin", "skip",
                  std::string("none yet for <") + kind_tag(kind) + ">"}};

@@ -1,6 +1,7 @@
 // The checks `radiant test-plugin` runs on one plugin of any kind, as a table of results. The
 // BSDF checks are those of bsdf_checks.h; integrators are checked on analytic scenes chosen by
-// the light transport they declare; emitters by chi-square of their direction sampling.
+// the light transport they declare; emitters by chi-square of their direction sampling; media
+// and phase functions by medium_checks.h.
 #pragma once
 
 #include <string>
