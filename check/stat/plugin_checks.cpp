@@ -11,6 +11,7 @@
 #include "stat/reference_scenes.h"
 
 #include <boost/math/distributions/normal.hpp>
+#include <boost/math/distributions/students_t.hpp>
 #include <fmt/format.h>
 
 #include <cmath>
@@ -64,26 +65,55 @@ std::vector<CheckResult> check_bsdf(const std::string &name, const PluginCheckOp
     return out;
 }
 
-/// Renders `body` with the integrator under test wrapped in `moment`; returns the z-score of
-/// the image mean against `expected` and the mean itself.
+/// Renders `body` with the integrator under test; returns the z-score of the image mean
+/// against `expected` and the mean itself. The variance is the one `moment` records, or, for an
+/// integrator that does not render per sample (photon mappers), the spread of the means of
+/// eight independent renders (the t statistic mapped to the normal quantile of its p-value).
 std::pair<double, double> furnace(const std::string &name, const PluginCheckOptions &o,
-                                  const std::string &body, double expected) {
-    std::string xml = fmt::format(R"(<scene version="3.0.0">
-        <integrator type="moment"><integrator type="{}">{}</integrator></integrator>
+                                  const std::string &body, double expected, bool per_sample) {
+    const int runs = per_sample ? 1 : 8, spp = per_sample ? 256 : 32;
+    std::vector<double> means;
+    double var = 0;
+    for (int run = 0; run < runs; ++run) {
+        std::string integrator =
+            fmt::format(R"(<integrator type="{}">{}</integrator>)", name, o.params);
+        if (per_sample) integrator = R"(<integrator type="moment">)" + integrator + "</integrator>";
+        std::string xml = fmt::format(
+            R"(<scene version="3.0.0">{}
         <sensor type="perspective"><float name="fov" value="20"/>
             <transform name="to_world"><lookat origin="0, 0, 0.5" target="0, 0, -1" up="0, 1, 0"/></transform>
-            <sampler type="independent"><integer name="sample_count" value="256"/></sampler>
+            <sampler type="independent"><integer name="sample_count" value="{}"/>{}</sampler>
             <film type="hdrfilm"><integer name="width" value="16"/><integer name="height" value="16"/>
                 <rfilter type="box"/></film></sensor>{}</scene>)",
-                                  name, o.params, body);
-    Scene scene(load_scene_string(xml));
-    scene.integrator().preprocess(scene);
-    scene.integrator().render(scene, {});
-    Estimate e = make_estimate(scene.sensor().film().develop(), nullptr, 256);
-    double sum = 0, var = 0;
-    for (size_t i = 0; i < e.mean.data.size(); ++i)
-        sum += e.mean.data[i], var += e.variance_of_mean[i];
-    double n = double(e.mean.data.size()), mean = sum / n, se = std::sqrt(var) / n;
+            integrator, spp,
+            per_sample ? std::string()
+                       : fmt::format(R"(<integer name="seed" value="{}"/>)", 1000 + run),
+            body);
+        Scene scene(load_scene_string(xml));
+        scene.integrator().preprocess(scene);
+        scene.integrator().render(scene, {});
+        Estimate e = make_estimate(scene.sensor().film().develop(), nullptr, per_sample ? spp : 0);
+        double sum = 0;
+        for (size_t i = 0; i < e.mean.data.size(); ++i) {
+            sum += e.mean.data[i];
+            if (per_sample) var += e.variance_of_mean[i];
+        }
+        means.push_back(sum / double(e.mean.data.size()));
+        if (per_sample) var /= double(e.mean.data.size()) * double(e.mean.data.size());
+    }
+    double mean = 0;
+    for (double m : means) mean += m / runs;
+    if (!per_sample) {
+        for (double m : means) var += (m - mean) * (m - mean) / (runs - 1) / runs;
+        if (var > 0) {
+            double t = std::abs(mean - expected) / std::sqrt(var);
+            double p =
+                2 * boost::math::cdf(boost::math::complement(boost::math::students_t(runs - 1), t));
+            return {boost::math::quantile(boost::math::complement(boost::math::normal(), p / 2)),
+                    mean};
+        }
+    }
+    double se = std::sqrt(var);
     if (se <= 0) return {mean == expected ? 0 : (mean - expected) / 1e-7 / expected, mean};
     return {(mean - expected) / se, mean};
 }
@@ -91,10 +121,14 @@ std::pair<double, double> furnace(const std::string &name, const PluginCheckOpti
 std::vector<CheckResult> check_integrator(const std::string &name, const PluginCheckOptions &o) {
     std::vector<CheckResult> out;
     Transport t;
+    bool per_sample = true;
     {
         Properties props(name, {});
         auto obj = PluginRegistry::instance().create(name, PluginKind::Integrator, props);
-        t = std::static_pointer_cast<Integrator>(obj)->transport();
+        auto integrator = std::static_pointer_cast<Integrator>(obj);
+        t = integrator->transport();
+        per_sample = dynamic_cast<const SamplingIntegrator *>(integrator.get()) ||
+                     integrator->can_record_moments();
     }
     const char *names[] = {"full", "direct only", "Whitted's subset", "diffuse only"};
     out.push_back({"declared light transport", "info", names[int(t)]});
@@ -134,7 +168,7 @@ std::vector<CheckResult> check_integrator(const std::string &name, const PluginC
     for (const Case &c : cases) {
         if (!c.applies) continue;
         try {
-            auto [z, mean] = furnace(name, o, c.body, c.expected);
+            auto [z, mean] = furnace(name, o, c.body, c.expected, per_sample);
             double p =
                 2 * boost::math::cdf(boost::math::complement(boost::math::normal(), std::abs(z)));
             out.push_back(
@@ -159,9 +193,20 @@ std::vector<CheckResult> check_integrator(const std::string &name, const PluginC
         try {
             Estimate e = render_reference_scene(root, s, {}, integrator_tag(s),
                                                 fmt::format("<integrator type=\"{}\">", name),
-                                                o.reference_spp, 1);
-            CompareResult r = compare(e, read_reference(root, s), copts);
-            out.push_back({label, pass_fail(r.passed()), r.summary()});
+                                                o.reference_spp, 1, per_sample);
+            Estimate ref = read_reference(root, s);
+            if (per_sample) {
+                CompareResult r = compare(e, ref, copts);
+                out.push_back({label, pass_fail(r.passed()), r.summary()});
+            } else {
+                // A consistent estimator without per-sample variance (its bias shrinks with
+                // the sample count): the error is reported, the suite's convergence tests judge.
+                CompareResult r = compare(e, ref, copts);
+                out.push_back({label, "info",
+                               fmt::format("relMSE {:.3g} (reference noise subtracted), bias "
+                                           "{:+.2f}%",
+                                           relmse_corrected(e.mean, ref), 100 * r.bias)});
+            }
         } catch (const Error &e) {
             out.push_back({label, "skip", std::string("refused: ") + e.what()});
         }

@@ -67,7 +67,7 @@ std::vector<RefScene> read_reference_list(const fs::path &root) {
 Estimate render_reference_scene(const fs::path &root, const RefScene &s,
                                 const std::map<std::string, std::string> &defines,
                                 const std::string &from, const std::string &to, uint32_t spp,
-                                uint32_t seed) {
+                                uint32_t seed, bool moments) {
     std::ifstream in(root / s.file);
     std::string xml((std::istreambuf_iterator<char>(in)), {});
     // !integrator=NAME: the first integrator element names NAME instead.
@@ -88,14 +88,16 @@ Estimate render_reference_scene(const fs::path &root, const RefScene &s,
     opts.spp = spp;
     opts.seed = seed;
     SceneObjects objs = load_scene_string(xml, opts, s.file, (root / s.file).parent_path());
-    Properties props("moment", {});
-    props.set_object("", objs.integrator, {});
-    objs.integrator = std::static_pointer_cast<Integrator>(
-        PluginRegistry::instance().create("moment", PluginKind::Integrator, props));
+    if (moments) {
+        Properties props("moment", {});
+        props.set_object("", objs.integrator, {});
+        objs.integrator = std::static_pointer_cast<Integrator>(
+            PluginRegistry::instance().create("moment", PluginKind::Integrator, props));
+    }
     Scene scene(std::move(objs));
     scene.integrator().preprocess(scene);
     scene.integrator().render(scene, {});
-    return make_estimate(scene.sensor().film().develop(), nullptr, spp);
+    return make_estimate(scene.sensor().film().develop(), nullptr, moments ? spp : 0);
 }
 
 std::string scene_integrator(const RefScene &s) {

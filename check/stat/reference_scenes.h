@@ -38,13 +38,14 @@ std::filesystem::path reference_root();
 /// The list's scenes, without those marked !speed-only.
 std::vector<RefScene> read_reference_list(const std::filesystem::path &root);
 
-/// Renders `s` at `spp` with `seed`, wrapped in `moment`, after replacing the first `from` in
+/// Renders `s` at `spp` with `seed`, wrapped in `moment` (unless `moments` is false: the
+/// estimate then has no variance), after replacing the first `from` in
 /// the scene text by `to` and applying `defines` over the list's. Throws when `from` is absent.
 /// `from` sees the scene with the integrator of !integrator=NAME already in place.
 Estimate render_reference_scene(const std::filesystem::path &root, const RefScene &s,
                                 const std::map<std::string, std::string> &defines,
                                 const std::string &from, const std::string &to, uint32_t spp,
-                                uint32_t seed);
+                                uint32_t seed, bool moments = true);
 
 /// The Mitsuba 3 reference of `s` (mean and per-sample variance).
 Estimate read_reference(const std::filesystem::path &root, const RefScene &s);
