@@ -171,9 +171,12 @@ std::vector<CheckResult> check_integrator(const std::string &name, const PluginC
             auto [z, mean] = furnace(name, o, c.body, c.expected, per_sample);
             double p =
                 2 * boost::math::cdf(boost::math::complement(boost::math::normal(), std::abs(z)));
-            out.push_back(
-                {c.label, pass_fail(p >= level),
-                 fmt::format("mean {:.5f}, expected {}, p = {:.3g}", mean, c.expected, p)});
+            // A consistent estimator that does not render per sample keeps a small bias at
+            // any finite count, which eight runs resolve: 0.5% of it is allowed.
+            const bool close = !per_sample && std::abs(mean - c.expected) <= 5e-3 * c.expected;
+            out.push_back({c.label, pass_fail(p >= level || close),
+                           fmt::format("mean {:.5f}, expected {}, p = {:.3g}{}", mean, c.expected,
+                                       p, close && p < level ? " (within the 0.5% allowed)" : "")});
         } catch (const Error &e) {
             out.push_back({c.label, "skip", std::string("refused: ") + e.what()});
         }
