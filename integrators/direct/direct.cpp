@@ -2,6 +2,7 @@
 // once, estimated with emitter_samples emitter samples and bsdf_samples BSDF samples per hit,
 // combined by multiple importance sampling (power heuristic on the sample-count-weighted
 // densities, as Mitsuba does).
+#include "../nee_mis.h"
 #include "radiant/bsdf.h"
 #include "radiant/integrator.h"
 #include "radiant/plugin.h"
@@ -11,14 +12,6 @@
 #include <cmath>
 
 namespace radiant {
-
-#ifdef RADIANT_TEST_DROP_NEE_MIS
-// Built only as the test plugin `direct_nomis`: emitter samples without their MIS weight, a
-// small error that the reference tests must catch.
-constexpr bool NeeMis = false;
-#else
-constexpr bool NeeMis = true;
-#endif
 
 class DirectIntegrator final : public SamplingIntegrator {
 public:

@@ -2,6 +2,7 @@
 // combined by multiple importance sampling (power heuristic), with Russian roulette. Materials
 // with a BSSRDF (radiant/bssrdf.h) are entered where their boundary transmits and left at an
 // exit point that the BSSRDF samples.
+#include "../nee_mis.h"
 #include "radiant/bsdf.h"
 #include "radiant/bssrdf.h"
 #include "radiant/integrator.h"
@@ -14,13 +15,6 @@
 
 namespace radiant {
 
-#ifdef RADIANT_TEST_DROP_NEE_MIS
-// Built only as the test plugin `path_nomis`: next-event estimation without its MIS weight, a
-// small error that the reference tests must catch.
-constexpr bool NeeMis = false;
-#else
-constexpr bool NeeMis = true;
-#endif
 #ifdef RADIANT_TEST_COSINE_SAMPLING
 // Built only as `path_cosine`: paths continue in cosine-weighted directions weighted by eval,
 // and MIS uses that density, so the BSDFs' own sample and pdf are never called. A second

@@ -6,19 +6,12 @@
 // with BSDF and phase-function sampling by MIS (power heuristic). Emission reached by
 // specular chains (a dielectric boundary, which shadow rays cannot cross) counts in full.
 #include "../medium_walk.h"
+#include "../nee_mis.h"
 #include "radiant/integrator.h"
 #include "radiant/plugin.h"
 #include "radiant/sampler.h"
 
 namespace radiant {
-
-#ifdef RADIANT_TEST_DROP_NEE_MIS
-// Built only as the test plugin `volpath_nomis`: next-event estimation without its MIS weight,
-// a small error that the reference tests must catch.
-constexpr bool NeeMis = false;
-#else
-constexpr bool NeeMis = true;
-#endif
 
 class VolPathIntegrator final : public MonteCarloIntegrator {
 public:

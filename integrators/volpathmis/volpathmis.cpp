@@ -10,6 +10,7 @@
 // techniques (the balance heuristic over 2 x 3 strategies), so a channel whose distances are
 // badly matched to another's extinction no longer multiplies that channel's noise.
 #include "../medium_walk.h"
+#include "../nee_mis.h"
 #include "radiant/integrator.h"
 #include "radiant/plugin.h"
 #include "radiant/sampler.h"
@@ -17,14 +18,6 @@
 #include <cmath>
 
 namespace radiant {
-
-#ifdef RADIANT_TEST_DROP_NEE_MIS
-// Built only as the test plugin `volpathmis_nomis`: next-event estimation weighted by its own
-// densities alone, a small error that the reference tests must catch.
-constexpr bool NeeMis = false;
-#else
-constexpr bool NeeMis = true;
-#endif
 
 namespace {
 
