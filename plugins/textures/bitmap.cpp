@@ -2,6 +2,7 @@
 // corner of the image, as in Mitsuba (mesh loaders flip OBJ's v to match).
 #include "radiant/plugin.h"
 #include "radiant/texture.h"
+#include "radiant/wrap_mode.h"
 
 #include "radiant/image_io.h"
 
@@ -15,16 +16,13 @@ public:
     explicit Bitmap(const Properties &props) {
         std::string file = props.get_string("filename");
         std::string filter = props.get_string("filter_type", "bilinear");
-        std::string wrap = props.get_string("wrap_mode", "repeat");
         bool raw = props.get_bool("raw", false);
         props.ignore({"format"});
         props.unsupported({"to_uv"});
         if (filter != "bilinear" && filter != "nearest")
             throw props.error("filter_type", "filter_type must be bilinear or nearest");
-        if (wrap != "repeat" && wrap != "mirror" && wrap != "clamp")
-            throw props.error("wrap_mode", "wrap_mode must be repeat, mirror or clamp");
+        m_wrap = read_wrap_mode(props, "repeat");
         m_nearest = filter == "nearest";
-        m_wrap = wrap == "repeat" ? Wrap::Repeat : wrap == "mirror" ? Wrap::Mirror : Wrap::Clamp;
 
         ColorImage img;
         try {
@@ -69,29 +67,15 @@ public:
     }
 
 private:
-    enum class Wrap { Repeat, Mirror, Clamp };
-
-    int wrap(int i, int n) const {
-        switch (m_wrap) {
-        case Wrap::Repeat:
-            return ((i % n) + n) % n;
-        case Wrap::Clamp:
-            return std::clamp(i, 0, n - 1);
-        case Wrap::Mirror: {
-            int p = ((i % (2 * n)) + 2 * n) % (2 * n);
-            return p < n ? p : 2 * n - 1 - p;
-        }
-        }
-        return 0;
+    Color texel(int x, int y) const {
+        return m_texels[size_t(wrap_index(m_wrap, y, m_h) * m_w + wrap_index(m_wrap, x, m_w))];
     }
-
-    Color texel(int x, int y) const { return m_texels[size_t(wrap(y, m_h)) * m_w + wrap(x, m_w)]; }
 
     std::vector<Color> m_texels;
     Color m_mean, m_max{-Inf};
     int m_w = 0, m_h = 0;
     bool m_nearest = false;
-    Wrap m_wrap = Wrap::Repeat;
+    WrapMode m_wrap = WrapMode::Repeat;
 };
 
 } // namespace radiant

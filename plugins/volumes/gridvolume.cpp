@@ -6,6 +6,7 @@
 // voxel containing it; `wrap_mode` says what lies beyond the cube's faces.
 #include "radiant/plugin.h"
 #include "radiant/volume.h"
+#include "radiant/wrap_mode.h"
 
 #include "vol_file.h"
 
@@ -19,17 +20,14 @@ class GridVolume final : public Volume {
 public:
     explicit GridVolume(const Properties &props) : Volume(props) {
         std::string filter = props.get_string("filter_type", "trilinear");
-        std::string wrap = props.get_string("wrap_mode", "clamp");
         // raw disables spectral upsampling, which RGB rendering never does; accel selects
         // CUDA texture units.
         props.get_bool("raw", false);
         props.get_bool("accel", true);
         if (filter != "trilinear" && filter != "nearest")
             throw props.error("filter_type", "filter_type must be trilinear or nearest");
-        if (wrap != "repeat" && wrap != "mirror" && wrap != "clamp")
-            throw props.error("wrap_mode", "wrap_mode must be repeat, mirror or clamp");
+        m_wrap = read_wrap_mode(props, "clamp");
         m_nearest = filter == "nearest";
-        m_wrap = wrap == "repeat" ? Wrap::Repeat : wrap == "mirror" ? Wrap::Mirror : Wrap::Clamp;
 
         VolFile vol;
         try {
@@ -91,29 +89,15 @@ public:
     std::array<int, 3> resolution() const override { return m_res; }
 
 private:
-    enum class Wrap { Repeat, Mirror, Clamp };
-
     /// floor(v) as an index; points absurdly far outside the grid (or NaN) are first brought
     /// within a range where the conversion is defined.
     static int cell(float v) { return v > -1e8f ? int(std::floor(std::min(v, 1e8f))) : -100000000; }
 
-    int64_t wrap(int64_t i, int64_t n) const {
-        switch (m_wrap) {
-        case Wrap::Repeat:
-            return ((i % n) + n) % n;
-        case Wrap::Clamp:
-            return std::clamp(i, int64_t(0), n - 1);
-        case Wrap::Mirror: {
-            int64_t p = ((i % (2 * n)) + 2 * n) % (2 * n);
-            return p < n ? p : 2 * n - 1 - p;
-        }
-        }
-        return 0;
-    }
-
     Color voxel(int x, int y, int z) const {
-        size_t i = size_t((wrap(z, m_res[2]) * m_res[1] + wrap(y, m_res[1])) * m_res[0] +
-                          wrap(x, m_res[0]));
+        size_t i =
+            size_t((wrap_index(m_wrap, z, m_res[2]) * m_res[1] + wrap_index(m_wrap, y, m_res[1])) *
+                       m_res[0] +
+                   wrap_index(m_wrap, x, m_res[0]));
         const float *v = &m_data[i * m_channels];
         return m_channels == 1 ? Color(v[0]) : Color(v[0], v[1], v[2]);
     }
@@ -124,7 +108,7 @@ private:
     Color m_max_per_channel;
     float m_max = 0;
     bool m_nearest = false;
-    Wrap m_wrap = Wrap::Clamp;
+    WrapMode m_wrap = WrapMode::Clamp;
 };
 
 } // namespace radiant
