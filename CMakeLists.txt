@@ -19,6 +19,7 @@ find_package(PkgConfig REQUIRED)
 # The CMake configs of OpenImageIO and OpenColorIO on Debian 12 are broken; pkg-config works.
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 pkg_check_modules(OCIO REQUIRED IMPORTED_TARGET OpenColorIO)
+pkg_check_modules(OpenEXR REQUIRED IMPORTED_TARGET OpenEXR)
 find_package(embree 3 REQUIRED)
 find_package(TBB REQUIRED)
 find_package(pugixml REQUIRED)

@@ -3,6 +3,7 @@ add_library(radiant-core SHARED
   src/discrete.cpp
   src/emitter.cpp
   src/error.cpp
+  src/exr_file.cpp
   src/film.cpp
   src/image_io.cpp
   src/integrator.cpp
@@ -35,7 +36,16 @@ set_target_properties(radiant-core PROPERTIES EXPORT_NAME core)
 target_compile_definitions(radiant-core PUBLIC RADIANT_VERSION="${PROJECT_VERSION}")
 target_link_libraries(radiant-core
   PUBLIC fmt::fmt
-  PRIVATE Boost::headers embree TBB::tbb pugixml::pugixml PkgConfig::OIIO PkgConfig::OCIO ${CMAKE_DL_LIBS})
+  PRIVATE Boost::headers embree TBB::tbb pugixml::pugixml PkgConfig::OpenEXR ${CMAKE_DL_LIBS})
+
+# OpenImageIO (some 260 libraries) and OpenColorIO, loaded by image_io.cpp only when a file
+# other than EXR is read or written.
+add_library(radiant-images MODULE src/image_module.cpp)
+# It takes radiant::Error from the libradiant-core that loaded it (linking the core here would
+# make the two depend on each other), and is built with the core.
+target_include_directories(radiant-images PRIVATE include)
+target_link_libraries(radiant-images PRIVATE fmt::fmt PkgConfig::OIIO PkgConfig::OCIO)
+add_dependencies(radiant-core radiant-images)
 
 # The OpenColorIO config sits in share/ beside the program, where image_io.cpp looks for it.
 configure_file(ocio/config.ocio ${CMAKE_BINARY_DIR}/share/radiant/ocio/config.ocio COPYONLY)
@@ -43,6 +53,7 @@ configure_file(ocio/luts/filmic.spi1d ${CMAKE_BINARY_DIR}/share/radiant/ocio/lut
                COPYONLY)
 
 install(TARGETS radiant-core EXPORT radiantTargets LIBRARY DESTINATION lib)
+install(TARGETS radiant-images LIBRARY DESTINATION lib)
 install(DIRECTORY include/radiant DESTINATION include)
 install(DIRECTORY ocio/ DESTINATION share/radiant/ocio)
 

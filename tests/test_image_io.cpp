@@ -38,6 +38,22 @@ TEST(ImageIO, ExrStaysLinearFloat) {
     EXPECT_EQ(back.metadata["radiant:spp"], "7");
 }
 
+TEST(ImageIO, ExrChannelsReadInOpenImageIOsOrder) {
+    // EXR stores channels sorted by name; they come back by layer, then R, G, B, A, then the
+    // rest, as OpenImageIO orders them.
+    std::string file = test::write_temp("layers.exr", "");
+    Image img;
+    img.width = 1, img.height = 1;
+    img.channels = {"B", "nn.Y", "A", "G", "dd.T", "R", "nn.X"};
+    img.data = {2, 5, 3, 1, 4, 0, 6};
+    write_image(img, file);
+    Image back = read_image(file);
+    EXPECT_EQ(back.channels,
+              (std::vector<std::string>{"R", "G", "B", "A", "dd.T", "nn.X", "nn.Y"}));
+    EXPECT_EQ(back.data, (std::vector<float>{0, 1, 2, 3, 4, 6, 5}));
+    EXPECT_EQ(back.metadata["radiant:source_format"], "float");
+}
+
 TEST(ImageIO, PngThroughTheSrgbView) {
     std::string file = test::write_temp("x.png", "");
     write_image(ramp(), file, "sRGB");

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <filesystem>
 
 using namespace radiant;
 
@@ -71,4 +72,20 @@ TEST(Needs, MeshesStoreNormalsAndUvsOnlyWhenTheFileHasThem) {
     EXPECT_FLOAT_EQ(bytes(false, true), 52.f);
     EXPECT_FLOAT_EQ(bytes(true, true, false), 76.f);
     EXPECT_FLOAT_EQ(bytes(true, true), 52.f); // face_normals drops the file's normals too
+}
+
+TEST(Needs, ImageLibrariesOnlyForFormatsOtherThanExr) {
+    std::string file = test::write_temp("images.xml", test::scene_xml(R"(<shape type="sphere"/>
+        <emitter type="constant"/>)",
+                                                                      4, 1));
+    std::string dir = std::filesystem::path(file).parent_path().string();
+    // The dynamic loader names every library it maps.
+    auto exr = test::run_radiant("render " + file + " -q -o " + dir + "/a.exr", "LD_DEBUG=files ");
+    ASSERT_EQ(exr.exit_code, 0) << exr.output;
+    EXPECT_EQ(exr.output.find("libOpenImageIO"), std::string::npos);
+    EXPECT_EQ(exr.output.find("libOpenColorIO"), std::string::npos);
+    auto png = test::run_radiant("render " + file + " -q -o " + dir + "/a.png", "LD_DEBUG=files ");
+    ASSERT_EQ(png.exit_code, 0) << png.output;
+    EXPECT_NE(png.output.find("libOpenImageIO"), std::string::npos);
+    EXPECT_NE(png.output.find("libOpenColorIO"), std::string::npos);
 }
