@@ -529,3 +529,19 @@ TEST(EmitterPower, SampleRayMeanMatchesPower) {
         EXPECT_NEAR(mean, power, 4 * std_error + 0.01 * power);
     }
 }
+
+TEST(EmitterSelection, BySamplingWeightAsMitsuba) {
+    // Mitsuba 3.9.1 gives pdf_emitter 0.75 and 0.25 for these weights, whatever the powers.
+    Scene weighted(load_scene_string(test::scene_xml(R"(
+        <emitter type="point"><float name="sampling_weight" value="3"/></emitter>
+        <emitter type="constant"><rgb name="radiance" value="100"/></emitter>
+        <shape type="sphere"/>)")));
+    ASSERT_EQ(weighted.emitters().size(), 2u);
+    EXPECT_FLOAT_EQ(weighted.pdf_emitter(weighted.emitters()[0].get()), 0.75f);
+    EXPECT_FLOAT_EQ(weighted.pdf_emitter(weighted.emitters()[1].get()), 0.25f);
+    // By default uniformly, an area light included.
+    Scene uniform(load_scene_string(test::scene_xml(R"(
+        <emitter type="point"/><emitter type="constant"/>
+        <shape type="sphere"><emitter type="area"/></shape>)")));
+    for (const auto &e : uniform.emitters()) EXPECT_FLOAT_EQ(uniform.pdf_emitter(e.get()), 1 / 3.f);
+}

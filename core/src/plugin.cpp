@@ -1,10 +1,12 @@
 #include "mitsuba_plugins.h"
+#include "radiant/emitter.h"
 #include "radiant/logging.h"
 #include "radiant/plugin_registry.h"
 
 #include <dlfcn.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <set>
 
@@ -171,6 +173,14 @@ ObjectPtr PluginRegistry::create(const std::string &name, PluginKind kind, const
         throw Error(e.what(), props.location(), name);
     }
     obj->set_identity(name, id);
+    if (kind == PluginKind::Emitter) {
+        // Every emitter takes Mitsuba's sampling_weight; the scene's emitter table uses it.
+        float weight = props.get_float("sampling_weight", 1.f);
+        if (!(weight >= 0 && std::isfinite(weight)))
+            throw Error(fmt::format("sampling_weight must be finite and >= 0, not {}", weight),
+                        props.location(), name);
+        static_cast<Emitter &>(*obj).set_sampling_weight(weight);
+    }
     props.check_unused(m_lenient || lenient, [](const std::string &msg) { warn("{}", msg); });
     return obj;
 }

@@ -61,8 +61,13 @@ public:
     virtual float pdf_environment(Vector3f d) const { return 0; }
     /// Samples a ray leaving the emitter; returns it with power/pdf.
     virtual std::pair<Ray, Color> sample_ray(Point2f u1, Point2f u2) const = 0;
-    /// Total emitted power; weights the scene's emitter-sampling table.
+    /// Total emitted power (photon emission picks emitters by it).
     virtual float power() const = 0;
+    /// Relative share of the scene's emitter samples (next-event estimation, light tracing)
+    /// this emitter gets: Mitsuba's `sampling_weight` parameter, default 1.
+    float sampling_weight() const { return m_sampling_weight; }
+    /// Called by the scene loader with the `sampling_weight` parameter.
+    void set_sampling_weight(float weight) { m_sampling_weight = weight; }
 
     /// Called once when the scene is built (infinite emitters need its bounds).
     virtual void set_scene(const Scene &scene) {}
@@ -73,6 +78,9 @@ public:
 
 protected:
     uint32_t m_flags = 0;
+
+private:
+    float m_sampling_weight = 1;
 };
 
 } // namespace radiant
