@@ -15,6 +15,14 @@
 
 namespace radiant {
 
+#ifdef RADIANT_TEST_TRANSMISSION_SCALE
+// Built only into the test plugin `roughdielectric_gain1pct`: transmission that creates
+// energy, which test-plugin's white furnace must reject (tests/test_plugin_checks.cpp).
+constexpr float TransmissionScale = RADIANT_TEST_TRANSMISSION_SCALE;
+#else
+constexpr float TransmissionScale = 1;
+#endif
+
 class RoughDielectric final : public BSDF {
 public:
     explicit RoughDielectric(const Properties &props) : m_roughness(props) {
@@ -71,7 +79,7 @@ public:
         if (reflected) return m_reflectance->eval(si) * (fr * d * g / (4 * std::abs(cos_i)));
         // Walter's transmission term; its eta^2 cancels against the radiance scaling 1/eta^2.
         float dwi = dot(si.wi, m), dwo = dot(wo, m), denom = dwi + eta * dwo;
-        float scale = ctx.mode == TransportMode::Radiance ? 1 : eta * eta;
+        float scale = TransmissionScale * (ctx.mode == TransportMode::Radiance ? 1 : eta * eta);
         float value = scale * (1 - fr) * d * g * dwi * dwo / (cos_i * denom * denom);
         return m_transmittance->eval(si) * std::abs(value);
     }

@@ -70,6 +70,15 @@ target_compile_definitions(test_homogeneous_padded PRIVATE
 set_target_properties(test_homogeneous_padded PROPERTIES OUTPUT_NAME homogeneous_padded PREFIX ""
   SUFFIX ".so" CXX_VISIBILITY_PRESET hidden
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests/plugins/reference)
+# roughdielectric with its transmission 1% too strong, which test-plugin's white furnace must
+# reject (tests/test_plugin_checks.cpp).
+radiant_test_plugin(test_roughdielectric_gain1pct ${PROJECT_SOURCE_DIR}/materials/roughdielectric.cpp)
+target_link_libraries(test_roughdielectric_gain1pct PRIVATE radiant-materials)
+target_compile_definitions(test_roughdielectric_gain1pct PRIVATE
+  RADIANT_PLUGIN_NAME="roughdielectric_gain1pct" RADIANT_TEST_TRANSMISSION_SCALE=1.01f)
+set_target_properties(test_roughdielectric_gain1pct PROPERTIES OUTPUT_NAME roughdielectric_gain1pct
+  PREFIX "" SUFFIX ".so" CXX_VISIBILITY_PRESET hidden
+  LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests/plugins/broken)
 # Broken variants of a photon integrator (integrators/photon/SOURCE.cpp with the shared photon
 # code and one definition) into tests/plugins/broken/NAME.so.
 function(radiant_photon_variant source name define)
@@ -85,6 +94,9 @@ endfunction()
 radiant_photon_variant(sppm sppm_badkernel RADIANT_TEST_KERNEL_SCALE=1.1f)
 # ... and 1% too large, which test-plugin's furnaces must reject (tests/test_plugin_checks.cpp).
 radiant_photon_variant(sppm sppm_kernel1pct RADIANT_TEST_KERNEL_SCALE=1.01f)
+# photonmapper's kernel 1% too large, which test-plugin's furnaces must reject
+# (tests/test_plugin_checks.cpp).
+radiant_photon_variant(photonmapper photonmapper_kernel1pct RADIANT_TEST_KERNEL_SCALE=1.01f)
 # Both photon integrators with the BSSRDF's Sp / pdf weight 10% low.
 radiant_photon_variant(photonmapper photonmapper_lowsp RADIANT_TEST_SP_SCALE=0.9f)
 radiant_photon_variant(sppm sppm_lowsp RADIANT_TEST_SP_SCALE=0.9f)

@@ -110,27 +110,68 @@ TEST(TestPluginVerdict, NoPassedCheckIsAFailure) {
     EXPECT_FALSE(test::summarise({{"a", "FAIL", ""}, {"b", "pass", ""}}).ok());
 }
 
-TEST(TestPluginVerdict, FurnaceRejectsSppmHalfAPercentBright) {
-    // sppm_kernel1pct: the density kernel 1% too large, which makes the closed sphere (half its
-    // radiance is emission seen directly) 0.5% bright and the convex one (lit by photons only)
-    // 1% bright. At the suite's budget the closed furnace rejects it (measured t = 8.4); the
-    // convex one, four times noisier per run, has little power against 1% alone (t = 2.1) and
-    // is only reported here.
+namespace {
+
+/// test-plugin's table for a deliberately broken build of tests/plugins/broken, printed.
+std::vector<test::CheckResult> check_broken(const std::string &name, const std::string &params) {
     PluginRegistry::instance().set_search_path({RADIANT_TEST_PLUGINS "/broken"});
     test::PluginCheckOptions o;
     o.reference_spp = 0;
-    // The budget the suite checks sppm at (tests/test_plugin_cases.txt).
-    o.params = listed({"sppm", "integrator"}).params;
-    ASSERT_FALSE(o.params.empty());
-    std::vector<test::CheckResult> results = test::check_plugin("sppm_kernel1pct", o);
+    o.params = params;
+    std::vector<test::CheckResult> results = test::check_plugin(name, o);
     PluginRegistry::instance().set_search_path({});
+    for (const test::CheckResult &r : results)
+        std::printf("  %-55s %-5s %s\n", r.name.c_str(), r.status.c_str(), r.value.c_str());
+    return results;
+}
+
+void expect_closed_furnace_fails(const std::vector<test::CheckResult> &results) {
     bool closed = false;
     for (const test::CheckResult &r : results) {
-        std::printf("  %-55s %-5s %s\n", r.name.c_str(), r.status.c_str(), r.value.c_str());
         if (r.name.rfind("furnace: inside an emitting sphere", 0) != 0) continue;
         closed = true;
         EXPECT_EQ(r.status, "FAIL") << r.name << ": " << r.value;
     }
     EXPECT_TRUE(closed);
     EXPECT_FALSE(test::summarise(results).ok());
+}
+
+} // namespace
+
+TEST(TestPluginVerdict, FurnaceRejectsSppmHalfAPercentBright) {
+    // sppm_kernel1pct: the density kernel 1% too large, which makes the closed sphere (half its
+    // radiance is emission seen directly) 0.5% bright and the convex one (lit by photons only)
+    // 1% bright. At the suite's budget the closed furnace rejects it (measured t = 8.4); the
+    // convex one, four times noisier per run, has little power against 1% alone (t = 2.1) and
+    // is only reported here.
+    // The budget the suite checks sppm at (tests/test_plugin_cases.txt).
+    const std::string params = listed({"sppm", "integrator"}).params;
+    ASSERT_FALSE(params.empty());
+    expect_closed_furnace_fails(check_broken("sppm_kernel1pct", params));
+}
+
+TEST(TestPluginVerdict, FurnaceRejectsPhotonmapperAQuarterPercentBright) {
+    // photonmapper_kernel1pct: its density kernel 1% too large, which makes the closed sphere
+    // (a quarter of its radiance read from the photon map) 0.25% bright. Every sample of a
+    // render shares one photon map, so only the spread of independent renders measures its
+    // error; the convex sphere's gathers escape to the sky and see no photons. Fewer direct
+    // and gather samples per pixel sample: the render takes a quarter of the time, and the
+    // error stays far beyond the noise (measured t = 45; 99 at the defaults).
+    expect_closed_furnace_fails(check_broken(
+        "photonmapper_kernel1pct",
+        R"(<integer name="direct_samples" value="4"/><integer name="gather_samples" value="8"/>)"));
+}
+
+TEST(TestPluginVerdict, WhiteFurnaceRejectsATransmissionGain) {
+    // roughdielectric_gain1pct: transmission 1% too strong in both modes. The bound is on
+    // energy (radiance-mode refractions' 1/eta^2 undone), and from the air side, where most
+    // light is transmitted, that gain takes the albedo over 1 (the correct plugin's is 1.0000
+    // at cos 0.656 and 0.658); every other check must still pass.
+    int furnace_failures = 0;
+    for (const test::CheckResult &r : check_broken("roughdielectric_gain1pct", "")) {
+        if (r.status != "FAIL") continue;
+        EXPECT_EQ(r.name.rfind("white furnace: albedo <= 1, cos(theta_i) +", 0), 0u) << r.name;
+        ++furnace_failures;
+    }
+    EXPECT_GE(furnace_failures, 2);
 }

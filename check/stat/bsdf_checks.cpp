@@ -90,21 +90,37 @@ BSDFChi2Check check_sampling(const BSDF &bsdf, const SurfaceInteraction &si,
     return out;
 }
 
-Color directional_albedo(const BSDF &bsdf, const SurfaceInteraction &si, int n, int &bad_values,
-                         std::uint64_t seed, const BSDFContext &ctx) {
+namespace {
+
+/// Mean sample weight, each weight times its sample's eta^2 when `undo_eta2`.
+Color mean_weight(const BSDF &bsdf, const SurfaceInteraction &si, int n, int &bad_values,
+                  std::uint64_t seed, const BSDFContext &ctx, bool undo_eta2) {
     Uniform u(seed);
     double sum[3] = {0, 0, 0};
     bad_values = 0;
     for (int i = 0; i < n; ++i) {
         float lobe = u(), a = u(), b = u();
-        Color w = bsdf.sample(ctx, si, lobe, {a, b}).weight;
+        auto [bs, w] = bsdf.sample(ctx, si, lobe, {a, b});
         if (!good(w)) {
             ++bad_values;
             continue;
         }
+        if (undo_eta2) w *= bs.eta * bs.eta;
         for (int k = 0; k < 3; ++k) sum[k] += w[k];
     }
     return Color(float(sum[0] / n), float(sum[1] / n), float(sum[2] / n));
+}
+
+} // namespace
+
+Color directional_albedo(const BSDF &bsdf, const SurfaceInteraction &si, int n, int &bad_values,
+                         std::uint64_t seed, const BSDFContext &ctx) {
+    return mean_weight(bsdf, si, n, bad_values, seed, ctx, false);
+}
+
+Color energy_albedo(const BSDF &bsdf, const SurfaceInteraction &si, int n, int &bad_values,
+                    std::uint64_t seed, const BSDFContext &ctx) {
+    return mean_weight(bsdf, si, n, bad_values, seed, ctx, ctx.mode == TransportMode::Radiance);
 }
 
 double reciprocity_error(const BSDF &bsdf, int pairs, bool transmission, std::uint64_t seed) {

@@ -43,6 +43,13 @@ BSDFChi2Check check_sampling(const BSDF &bsdf, const SurfaceInteraction &si,
 Color directional_albedo(const BSDF &bsdf, const SurfaceInteraction &si, int n, int &bad_values,
                          std::uint64_t seed = 3, const BSDFContext &ctx = {});
 
+/// The fraction of the energy arriving along si.wi that the BSDF scatters, which must not
+/// exceed 1: the mean sample weight in importance mode (f*(wi, wo) = f(wo, wi) carries light
+/// from wi to wo). In radiance mode a refraction's weight carries 1/eta^2 (radiance is
+/// compressed across the interface, energy is not), which this undoes with each sample's eta.
+Color energy_albedo(const BSDF &bsdf, const SurfaceInteraction &si, int n, int &bad_values,
+                    std::uint64_t seed = 3, const BSDFContext &ctx = {});
+
 /// Largest relative difference between f(wi, wo) and f(wo, wi) (eval without its cosine) over
 /// `pairs` random pairs of directions on the upper hemisphere (both sides if `transmission`).
 double reciprocity_error(const BSDF &bsdf, int pairs, bool transmission = false,

@@ -20,13 +20,17 @@ namespace radiant::test {
 
 namespace {
 
-// The furnaces of an integrator that does not render per sample (sppm) are judged by the
-// spread of the image means of FurnaceRuns independent renders of FurnacePasses passes
-// (Student's t), and no bias is allowed: in a furnace the irradiance is uniform and a sphere's
+// Furnaces are judged by the spread of the image means of FurnaceRuns independent renders
+// (sampler seeds) of FurnacePasses samples or passes each (Student's t): the variance of the
+// samples within one render cannot see randomness that they all share (photonmapper's photon
+// map, radiosity's form factors), nor does an integrator that does not render per sample
+// (sppm) have one. No bias is allowed: in a furnace the irradiance is uniform and a sphere's
 // surface within distance r of a point on it has area pi r^2, so sppm's estimate
 // sum_i Phi_i / (pi R_i^2), whose radius R_i depends only on the passes before i, is unbiased
-// at any pass count. tests/test_plugin_checks.cpp shows that the closed sphere's runs reject
-// sppm 0.5% too bright (its kernel 1% too large) at 25000 photons per pass.
+// at any pass count, and so is photonmapper's k-nearest estimate (the k-th photon, on the
+// kernel's edge, weighs zero: E[(k - 1) / (pi r_k^2)] is the density). tests/test_plugin_checks.cpp
+// shows that the closed sphere's runs reject sppm 0.5% too bright (its kernel 1% too large)
+// at 25000 photons per pass.
 constexpr int FurnaceRuns = 8, FurnacePasses = 32;
 
 std::string pass_fail(bool ok) {
@@ -58,11 +62,17 @@ std::vector<CheckResult> check_bsdf(const std::string &name, const PluginCheckOp
                            pass_fail(chk.weight_mismatches + chk.bad_values == 0),
                            chk.first_problem.empty() ? "all samples" : chk.first_problem});
         }
-        int bad = 0;
-        Color a = directional_albedo(*bsdf, si, o.sample_count, bad);
-        out.push_back({"white furnace: albedo <= 1, " + where,
-                       pass_fail(a.max_value() <= 1.005f && bad == 0),
-                       fmt::format("albedo ({:.4f}, {:.4f}, {:.4f})", a.r, a.g, a.b)});
+        // Energy is bounded, radiance is not: from the dense side a radiance-mode refraction
+        // gains 1/eta^2. Both modes are checked, each as energy.
+        int bad = 0, bad_importance = 0;
+        Color a = energy_albedo(*bsdf, si, o.sample_count, bad),
+              ai = energy_albedo(*bsdf, si, o.sample_count, bad_importance, 3,
+                                 {TransportMode::Importance});
+        out.push_back(
+            {"white furnace: albedo <= 1, " + where,
+             pass_fail(std::max(a.max_value(), ai.max_value()) <= 1.005f && bad + bad_importance == 0),
+             fmt::format("radiance mode x eta^2 ({:.4f}, {:.4f}, {:.4f}), importance mode ({:.4f}, {:.4f}, {:.4f})",
+                         a.r, a.g, a.b, ai.r, ai.g, ai.b)});
     }
     if (bsdf->flags() & Smooth)
         out.push_back({"reciprocity f(wi, wo) = f(wo, wi)", "info",
@@ -78,55 +88,38 @@ struct FurnaceResult {
     double mean, se, p;
 };
 
-/// Renders `body` with the integrator under test; returns the image mean, its standard error
-/// and the two-sided p-value of the mean against `expected`. The variance is the one `moment`
-/// records (a z-test), or, for an integrator that does not render per sample (sppm), the
-/// spread of the means of FurnaceRuns independent renders of FurnacePasses passes (Student's
-/// t).
+/// Renders `body` FurnaceRuns times with the integrator under test; returns the mean of the
+/// image means, its standard error and the two-sided p-value (Student's t) against `expected`.
 FurnaceResult furnace(const std::string &name, const PluginCheckOptions &o, const std::string &body,
-                      double expected, bool per_sample) {
-    const int runs = per_sample ? 1 : FurnaceRuns, spp = per_sample ? 256 : FurnacePasses;
+                      double expected) {
     std::vector<double> means;
-    double var = 0;
-    for (int run = 0; run < runs; ++run) {
-        std::string integrator =
-            fmt::format(R"(<integrator type="{}">{}</integrator>)", name, o.params);
-        if (per_sample) integrator = R"(<integrator type="moment">)" + integrator + "</integrator>";
+    for (int run = 0; run < FurnaceRuns; ++run) {
         std::string xml = fmt::format(
-            R"(<scene version="3.0.0">{}
+            R"(<scene version="3.0.0"><integrator type="{}">{}</integrator>
         <sensor type="perspective"><float name="fov" value="20"/>
             <transform name="to_world"><lookat origin="0, 0, 0.5" target="0, 0, -1" up="0, 1, 0"/></transform>
-            <sampler type="independent"><integer name="sample_count" value="{}"/>{}</sampler>
+            <sampler type="independent"><integer name="sample_count" value="{}"/>
+                <integer name="seed" value="{}"/></sampler>
             <film type="hdrfilm"><integer name="width" value="16"/><integer name="height" value="16"/>
                 <rfilter type="box"/></film></sensor>{}</scene>)",
-            integrator, spp,
-            per_sample ? std::string()
-                       : fmt::format(R"(<integer name="seed" value="{}"/>)", 1000 + run),
-            body);
+            name, o.params, FurnacePasses, 1000 + run, body);
         Scene scene(load_scene_string(xml));
         scene.integrator().preprocess(scene);
         scene.integrator().render(scene, {});
-        Estimate e = make_estimate(scene.sensor().film().develop(), nullptr, per_sample ? spp : 0);
+        Image img = scene.sensor().film().develop();
         double sum = 0;
-        for (size_t i = 0; i < e.mean.data.size(); ++i) {
-            sum += e.mean.data[i];
-            if (per_sample) var += e.variance_of_mean[i];
-        }
-        means.push_back(sum / double(e.mean.data.size()));
-        if (per_sample) var /= double(e.mean.data.size()) * double(e.mean.data.size());
+        for (float v : img.data) sum += v;
+        means.push_back(sum / double(img.data.size()));
     }
-    double mean = 0;
-    for (double m : means) mean += m / runs;
-    if (!per_sample)
-        for (double m : means) var += (m - mean) * (m - mean) / (runs - 1) / runs;
+    double mean = 0, var = 0;
+    for (double m : means) mean += m / FurnaceRuns;
+    for (double m : means) var += (m - mean) * (m - mean) / (FurnaceRuns - 1) / FurnaceRuns;
     const double se = std::sqrt(var), d = std::abs(mean - expected);
     using namespace boost::math;
     // A render without noise (a deterministic integrator) is judged against float rounding:
     // 1e-7 of the expected value is one standard error.
     if (!(se > 0)) return {mean, se, 2 * cdf(complement(normal(), d / (1e-7 * expected)))};
-    double p = per_sample ? 2 * cdf(complement(normal(), d / se))
-                          : 2 * cdf(complement(students_t(runs - 1), d / se));
-    return {mean, se, p};
+    return {mean, se, 2 * cdf(complement(students_t(FurnaceRuns - 1), d / se))};
 }
 
 std::vector<CheckResult> check_integrator(const std::string &name, const PluginCheckOptions &o) {
@@ -181,7 +174,7 @@ std::vector<CheckResult> check_integrator(const std::string &name, const PluginC
     for (const Case &c : cases) {
         if (!c.applies) continue;
         try {
-            FurnaceResult r = furnace(name, o, c.body, c.expected, per_sample);
+            FurnaceResult r = furnace(name, o, c.body, c.expected);
             out.push_back({c.label, pass_fail(r.p >= level),
                            fmt::format("mean {:.5f} +- {:.5f}, expected {}, p = {:.3g} (level "
                                        "{:.2g})",

@@ -79,6 +79,9 @@ public:
                                         em->plugin_name()));
         }
         m_mesh = std::make_unique<PatchMesh>(scene, m_max_edge);
+        // The form factors' random numbers follow the sampler's seed, as photon maps do: renders
+        // with different seeds are independent, which is how their error can be measured.
+        m_opts.seed = scene.sensor().sampler().seed();
         uint64_t hash = solution_hash(*m_mesh, m_opts.bounces);
         if (!m_load.empty()) {
             load_solution(m_load, *m_mesh, hash);
@@ -134,7 +137,10 @@ public:
         uint32_t e = m_mesh->locate(si, b1, b2);
         if (e == NoChild) return {};
         const Element &el = m_mesh->elements()[e];
-        if (dot(el.n, d) >= 0) return {};
+        // The element's normal gives the lit side, the hit's normal whether `d` arrives on it:
+        // on an analytic shape the tessellation's facet is tilted against the true surface,
+        // and judged by the facet alone grazing rays read zero (-0.005% in a sphere furnace).
+        if (dot(si.n, el.n) * dot(si.n, d) >= 0) return {};
         Color B = m_mesh->reflected(e, b1, b2);
         if (emitted) B += el.emit;
         return B * InvPi;
