@@ -39,7 +39,7 @@ std::vector<Plugin> all_plugins() {
 /// test-plugin's output must hold when it is refused (exit status 1; from the line naming the
 /// plugin or, failing that, its <kind>; empty when it must pass).
 struct Case {
-    std::string params, refusal, fails;
+    std::string params, refusal;
 };
 
 Case listed(const Plugin &p) {
@@ -54,7 +54,6 @@ Case listed(const Plugin &p) {
         std::getline(ss >> std::ws, text);
         if (what == "params" && who == p.name) c.params = text;
         if (what == "refuse" && who == p.name) c.refusal = text;
-        if (what == "fails" && who == p.name) c.fails = text;
         if (what == "refuse" && who == "<" + p.kind + ">") by_kind = text;
     }
     if (c.refusal.empty()) c.refusal = by_kind;
@@ -75,19 +74,6 @@ TEST_P(TestPlugin, PassesOrIsRefusedAsListed) {
     if (!c.params.empty()) args += " --params '" + c.params + "'";
     test::RunResult r = test::run_radiant(args);
     const std::string &refusal = c.refusal;
-    if (!c.fails.empty()) {
-        // Every failed check, and at least one, is one of those listed.
-        EXPECT_EQ(r.exit_code, 1) << r.output;
-        std::istringstream lines(r.output);
-        int failed = 0;
-        for (std::string line; std::getline(lines, line);)
-            if (line.find("  FAIL  ") != std::string::npos) {
-                ++failed;
-                EXPECT_EQ(line.rfind(c.fails, 0), 0u) << line;
-            }
-        EXPECT_GT(failed, 0) << r.output;
-        return;
-    }
     if (refusal.empty()) {
         EXPECT_EQ(r.exit_code, 0) << r.output;
         EXPECT_NE(r.output.find(" 0 failed, "), std::string::npos) << r.output;
