@@ -127,3 +127,21 @@ TEST(Cli, InterruptStopsQuicklyAndWritesWhatWasRendered) {
         }
     EXPECT_GT(rendered, 0u);
 }
+
+TEST(Cli, InfoCountsShapesAndEmittersWithoutBuildingTheScene) {
+    std::string file = test::write_temp(
+        "info.xml", test::scene_xml(R"(<shape type="sphere"><emitter type="area"/></shape>
+        <shape type="rectangle"/><emitter type="constant"/>)"));
+    // LD_DEBUG=bindings names every symbol the program binds: Embree's rtcCommitScene only
+    // when a scene is built.
+    auto r = test::run_radiant("info " + file, "LD_DEBUG=bindings ");
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_NE(r.output.find("shapes      2 (2 triangles)"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("emitters    2"), std::string::npos) << r.output;
+    EXPECT_EQ(r.output.find("rtcCommitScene"), std::string::npos);
+    auto render =
+        test::run_radiant("render " + file + " -q -o " +
+                              (std::filesystem::path(file).parent_path() / "i.exr").string(),
+                          "LD_DEBUG=bindings ");
+    EXPECT_NE(render.output.find("rtcCommitScene"), std::string::npos);
+}

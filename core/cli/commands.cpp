@@ -119,20 +119,24 @@ int plugins() {
 }
 
 int info(const fs::path &file, const ParserOptions &opts) {
-    Scene scene(load_scene_file(file, opts));
-    Film &film = scene.sensor().film();
+    // The parsed objects alone: what a scene holds needs no acceleration structure.
+    SceneObjects obj = load_scene_file(file, opts);
+    const Sensor &sensor = *obj.sensor;
+    const Film &film = sensor.film();
     std::printf("scene       %s\n", file.c_str());
-    std::printf("integrator  %s\n", scene.integrator().plugin_name().c_str());
-    std::printf("sensor      %s, film %s %dx%d, sampler %s %u spp\n",
-                scene.sensor().plugin_name().c_str(), film.plugin_name().c_str(), film.width(),
-                film.height(), scene.sensor().sampler().plugin_name().c_str(),
-                scene.sensor().sampler().sample_count());
+    std::printf("integrator  %s\n", obj.integrator->plugin_name().c_str());
+    std::printf("sensor      %s, film %s %dx%d, sampler %s %u spp\n", sensor.plugin_name().c_str(),
+                film.plugin_name().c_str(), film.width(), film.height(),
+                sensor.sampler().plugin_name().c_str(), sensor.sampler().sample_count());
     uint64_t tris = 0;
-    for (const auto &s : scene.shapes())
+    size_t emitters = obj.emitters.size();
+    for (const auto &s : obj.shapes) {
         if (const Mesh *m = s->as_mesh()) tris += m->triangle_count();
-    std::printf("shapes      %zu (%llu triangles)\n", scene.shapes().size(),
+        emitters += s->emitter() != nullptr;
+    }
+    std::printf("shapes      %zu (%llu triangles)\n", obj.shapes.size(),
                 (unsigned long long)tris);
-    std::printf("emitters    %zu\n", scene.emitters().size());
+    std::printf("emitters    %zu\n", emitters);
     std::printf("plugins    ");
     for (const std::string &name : PluginRegistry::instance().loaded())
         std::printf(" %s", name.c_str());
