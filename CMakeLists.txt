@@ -9,6 +9,8 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 
+# tools/clang_syntax.py compiles the tests and benchmarks with clang from this list.
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 # Program in build/bin, core library in build/lib, plugins in build/lib/radiant/plugins.
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
@@ -34,6 +36,11 @@ find_package(Boost REQUIRED)
 # interfaces' default methods ignore theirs.
 add_library(radiant-warnings INTERFACE)
 target_compile_options(radiant-warnings INTERFACE -Wall -Wextra -Wno-unused-parameter)
+# The clang build of the tests (fuzz.clang_build) makes them errors.
+option(RADIANT_WERROR "Treat the project's warnings as errors" OFF)
+if(RADIANT_WERROR)
+  target_compile_options(radiant-warnings INTERFACE -Werror)
+endif()
 
 set(RADIANT_INSTALL_PLUGINS ON)
 include(cmake/RadiantPlugin.cmake)

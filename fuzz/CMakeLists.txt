@@ -29,8 +29,9 @@ foreach(target ${fuzz_targets})
 endforeach()
 
 # The clang build in every test run (CI's included): with clang++ installed, fuzz.clang_build
-# builds the core, every plugin and the libFuzzer targets with clang, ASan and UBSan (the `fuzz`
-# preset) and the program in RADIANT_FUZZ_BUILD_DIR; then fuzz.sanitized_bad_inputs runs the
+# builds the core, every plugin and the libFuzzer targets with clang, ASan and UBSan and the
+# project's warnings as errors (the `fuzz` preset) and the program in RADIANT_FUZZ_BUILD_DIR;
+# fuzz.clang_syntax compiles the tests and benchmarks with clang -Werror (syntax only); then fuzz.sanitized_bad_inputs runs the
 # bad inputs on that program, fuzz.sanitized_hard_cases renders the hard cases with it (path and
 # volpath), and for each target fuzz.sanitized_replay_NAME replays
 # fuzz/regressions/NAME under the sanitizers and fuzz.smoke_NAME fuzzes it for
@@ -43,6 +44,9 @@ if(RADIANT_TESTS AND NOT RADIANT_FUZZ AND RADIANT_CLANGXX)
   set(fuzz_sh bash ${PROJECT_SOURCE_DIR}/tools/fuzz.sh --dir ${RADIANT_FUZZ_BUILD_DIR})
   add_test(NAME fuzz.clang_build COMMAND ${fuzz_sh} --build-only)
   set_tests_properties(fuzz.clang_build PROPERTIES FIXTURES_SETUP fuzz_clang TIMEOUT 3000)
+  add_test(NAME fuzz.clang_syntax
+    COMMAND python3 ${PROJECT_SOURCE_DIR}/tools/clang_syntax.py ${CMAKE_BINARY_DIR})
+  set_tests_properties(fuzz.clang_syntax PROPERTIES TIMEOUT 900)
   add_test(NAME fuzz.sanitized_bad_inputs COMMAND test_bad_inputs --gtest_filter=Cases/*)
   set_tests_properties(fuzz.sanitized_bad_inputs PROPERTIES FIXTURES_REQUIRED fuzz_clang
     TIMEOUT 900 ENVIRONMENT
