@@ -1,5 +1,6 @@
 // Statistical tests of the sampling warps: each is checked against its own pdf, and a wrong
 // pairing is checked to fail, so that a passing test means the harness can actually tell.
+#include "radiant/discrete.h"
 #include "radiant/warp.h"
 #include "stat/chi2.h"
 
@@ -175,4 +176,38 @@ TEST(Warp, ConcentricDiskMapsOntoUnitDisk) {
     }
     Chi2Result r = test::chi2_test(obs, exp);
     EXPECT_TRUE(r.passes(Significance)) << r.message;
+}
+
+TEST(DiscreteChi2, AliasTablePicksByWeightAndReusesAUniformSample) {
+    // Weights spanning four decades, zeros among them (never picked), and the reused sample
+    // uniform given the index: each index's reused u falls in 8 bins as often as each other.
+    const std::vector<float> weights = {5, 0, 0.001f, 2, 0, 7, 0.5f, 3, 1e-3f, 11};
+    radiant::DiscreteDistribution d(weights);
+    const size_t n = weights.size(), bins = 8, samples = 400000;
+    std::vector<double> picked(n, 0), reuse(n * bins, 0);
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<float> uni(0, 1);
+    for (size_t k = 0; k < samples; ++k) {
+        float u = uni(rng);
+        uint32_t i = d.sample(u);
+        ASSERT_LT(i, n);
+        ASSERT_GE(u, 0.f);
+        ASSERT_LT(u, 1.f);
+        picked[i] += 1;
+        reuse[i * bins + std::min(size_t(u * bins), bins - 1)] += 1;
+    }
+    double total = 0;
+    for (float w : weights) total += w;
+    std::vector<double> expected(n), expected_reuse(n * bins);
+    for (size_t i = 0; i < n; ++i) {
+        expected[i] = samples * weights[i] / total;
+        EXPECT_FLOAT_EQ(d.pmf(uint32_t(i)), float(weights[i] / total));
+        for (size_t b = 0; b < bins; ++b) expected_reuse[i * bins + b] = picked[i] / bins;
+    }
+    EXPECT_GE(test::chi2_test(picked, expected).p_value, 0.001);
+    EXPECT_GE(test::chi2_test(reuse, expected_reuse).p_value, 0.001);
+    // The check can fail: the same counts against weights 2% off on one index.
+    std::vector<double> off = expected;
+    off[0] *= 1.02, off[9] -= expected[0] * 0.02;
+    EXPECT_LT(test::chi2_test(picked, off).p_value, 0.001);
 }

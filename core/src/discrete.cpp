@@ -7,27 +7,54 @@
 namespace radiant {
 
 DiscreteDistribution::DiscreteDistribution(const std::vector<float> &weights) {
-    m_cdf.resize(weights.size() + 1, 0.0);
-    for (size_t i = 0; i < weights.size(); ++i) {
-        if (!(weights[i] >= 0) || !std::isfinite(weights[i]))
+    double total = 0;
+    for (float w : weights) {
+        if (!(w >= 0) || !std::isfinite(w))
             throw Error("distribution weights must be finite and non-negative");
-        m_cdf[i + 1] = m_cdf[i] + weights[i];
+        total += w;
     }
-    m_sum = float(m_cdf.back());
-    m_pmf.resize(weights.size());
-    for (size_t i = 0; i < weights.size(); ++i)
-        m_pmf[i] = m_sum > 0 ? float(weights[i] / m_cdf.back()) : 0.f;
+    m_sum = float(total);
+    const size_t n = weights.size();
+    m_pmf.resize(n);
+    for (size_t i = 0; i < n; ++i) m_pmf[i] = total > 0 ? float(weights[i] / total) : 0.f;
+    if (!(total > 0)) return;
+    // Vose's construction: each bucket holds 1/n of the mass, its own share topped up from
+    // one larger entry.
+    m_keep.assign(n, 1.0);
+    m_alias.resize(n);
+    std::vector<double> scaled(n);
+    std::vector<uint32_t> small, large;
+    for (size_t i = 0; i < n; ++i) {
+        scaled[i] = weights[i] / total * double(n);
+        m_alias[i] = uint32_t(i);
+        (scaled[i] < 1 ? small : large).push_back(uint32_t(i));
+    }
+    while (!small.empty() && !large.empty()) {
+        uint32_t s = small.back(), l = large.back();
+        small.pop_back();
+        m_keep[s] = scaled[s], m_alias[s] = l;
+        scaled[l] -= 1 - scaled[s];
+        if (scaled[l] < 1) large.pop_back(), small.push_back(l);
+    }
+    // What rounding leaves in either list keeps its whole bucket, unless its weight is zero:
+    // then the bucket goes to the heaviest entry.
+    uint32_t heaviest =
+        uint32_t(std::max_element(weights.begin(), weights.end()) - weights.begin());
+    for (size_t i = 0; i < n; ++i)
+        if (weights[i] == 0) m_keep[i] = 0, m_alias[i] = m_alias[i] == i ? heaviest : m_alias[i];
 }
 
 uint32_t DiscreteDistribution::sample(float &u) const {
-    double target = double(u) * m_cdf.back();
-    auto it = std::upper_bound(m_cdf.begin() + 1, m_cdf.end(), target);
-    uint32_t i = uint32_t(std::min<ptrdiff_t>(it - m_cdf.begin() - 1, m_pmf.size() - 1));
-    // Skip zero-weight entries that an exact boundary can land on.
-    while (m_pmf[i] == 0 && i + 1 < m_pmf.size()) ++i;
-    double w = m_cdf[i + 1] - m_cdf[i];
-    u = w > 0 ? float(std::clamp((target - m_cdf[i]) / w, 0.0, 0.99999994)) : 0.f;
-    return i;
+    const uint32_t n = uint32_t(m_keep.size());
+    double x = double(u) * n;
+    uint32_t i = std::min(uint32_t(x), n - 1);
+    double f = std::clamp(x - i, 0.0, 1.0), keep = m_keep[i];
+    if (f < keep || keep >= 1) {
+        u = float(std::min(f / keep, 0.99999994));
+        return i;
+    }
+    u = float(std::min((f - keep) / (1 - keep), 0.99999994));
+    return m_alias[i];
 }
 
 } // namespace radiant

@@ -1,4 +1,4 @@
-// A discrete distribution sampled by inverting its cumulative sum.
+// A discrete distribution sampled in constant time through an alias table (Walker, Vose).
 #pragma once
 
 #include <cstdint>
@@ -15,11 +15,14 @@ public:
     uint32_t size() const { return uint32_t(m_pmf.size()); }
     float sum() const { return m_sum; }
     float pmf(uint32_t i) const { return m_pmf[i]; }
-    /// Picks an index for `u` in [0,1) and rescales `u` to [0,1) for reuse.
+    /// Picks an index for `u` in [0,1) and rescales `u` to [0,1) for reuse. O(1); an index of
+    /// zero weight is never picked.
     uint32_t sample(float &u) const;
 
 private:
-    std::vector<double> m_cdf;
+    /// Bucket i of the table keeps i with probability m_keep[i], else gives m_alias[i].
+    std::vector<double> m_keep;
+    std::vector<uint32_t> m_alias;
     std::vector<float> m_pmf;
     float m_sum = 0;
 };
