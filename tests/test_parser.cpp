@@ -259,18 +259,18 @@ TEST(Parser, SpectraBecomeRgb) {
     ref.p = {0, 0, 1};
     // Inside an emitter a uniform spectrum is a flat emission spectrum, which Mitsuba's RGB
     // variants turn into 0.5 x sRGB(XYZ 1, 1, 1) (tests/test_spectrum.cpp has its numbers).
-    auto grey = objs.emitters[0]->sample_direction(ref, {0.5f, 0.5f}).second;
+    auto grey = objs.emitters[0]->sample_direction(ref, {0.5f, 0.5f}).weight;
     EXPECT_NEAR(grey.r, 0.602397f, 1e-5f);
     EXPECT_NEAR(grey.b, 0.454458f, 1e-5f);
     // A flat spectrum is the equal-energy white E: luminance 1, and in sRGB (D65 white) about
     // (1.20, 0.95, 0.91).
-    auto white = objs.emitters[1]->sample_direction(ref, {0.5f, 0.5f}).second;
+    auto white = objs.emitters[1]->sample_direction(ref, {0.5f, 0.5f}).weight;
     EXPECT_NEAR(white.luminance(), 1.0, 0.02);
     EXPECT_NEAR(white.r, 1.20, 0.03);
     EXPECT_NEAR(white.g, 0.95, 0.03);
     EXPECT_NEAR(white.b, 0.91, 0.03);
     // Long wavelengths only: red dominates.
-    auto red = objs.emitters[2]->sample_direction(ref, {0.5f, 0.5f}).second;
+    auto red = objs.emitters[2]->sample_direction(ref, {0.5f, 0.5f}).weight;
     EXPECT_GT(red.r, 3 * red.b);
 }
 

@@ -150,6 +150,6 @@ TEST(Sensors, SampleDirectionInvertsSampleRay) {
         auto [ray, w] = s->sample_ray({0.5f, 0.5f}, {0.5f, 0.5f});
         SurfaceInteraction behind;
         behind.p = ray.o - ray.d * 2;
-        EXPECT_TRUE(s->sample_direction(behind, {0.5f, 0.5f}).second.is_black()) << xml;
+        EXPECT_TRUE(s->sample_direction(behind, {0.5f, 0.5f}).weight.is_black()) << xml;
     }
 }

@@ -102,7 +102,7 @@ Color point_intensity(const char *spectrum) {
                                  spectrum));
     SurfaceInteraction ref;
     ref.p = {0, 0, 1};
-    return objs.emitters[0]->sample_direction(ref, {0.5f, 0.5f}).second;
+    return objs.emitters[0]->sample_direction(ref, {0.5f, 0.5f}).weight;
 }
 
 /// A conductor's eta (k = 0), recovered from its reflectance at normal incidence,

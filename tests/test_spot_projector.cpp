@@ -214,28 +214,28 @@ TEST(Projector, IrradianceUvsAspectAndFrustum) {
             }
         }
     // Outside the frustum and behind the projector: nothing.
-    EXPECT_TRUE(l.emitter->sample_direction(at({0, 1.1f * ty, 1}), {0.5f, 0.5f}).second.is_black());
-    EXPECT_TRUE(l.emitter->sample_direction(at({1.1f * tx, 0, 1}), {0.5f, 0.5f}).second.is_black());
-    EXPECT_TRUE(l.emitter->sample_direction(at({0, 0, -1}), {0.5f, 0.5f}).second.is_black());
+    EXPECT_TRUE(l.emitter->sample_direction(at({0, 1.1f * ty, 1}), {0.5f, 0.5f}).weight.is_black());
+    EXPECT_TRUE(l.emitter->sample_direction(at({1.1f * tx, 0, 1}), {0.5f, 0.5f}).weight.is_black());
+    EXPECT_TRUE(l.emitter->sample_direction(at({0, 0, -1}), {0.5f, 0.5f}).weight.is_black());
     EXPECT_LT(light_tracing_matches_nee(*l.emitter, 2 * tx, 2 * ty, 2), 5);
     // fov along y, and the default focal_length (50mm, on the diagonal), change the frustum.
     Loaded fy = load(fmt::format(R"(<emitter type="projector"><float name="fov" value="40"/>
         <string name="fov_axis" value="y"/>{}</emitter>)",
                                  nearest_bitmap("irradiance", file)));
     float t40 = std::tan(radians(20.f));
-    EXPECT_FALSE(fy.emitter->sample_direction(at({0, 0.98f * t40, 1}), {}).second.is_black());
-    EXPECT_TRUE(fy.emitter->sample_direction(at({0, 1.02f * t40, 1}), {}).second.is_black());
-    EXPECT_FALSE(fy.emitter->sample_direction(at({1.96f * t40, 0, 1}), {}).second.is_black());
+    EXPECT_FALSE(fy.emitter->sample_direction(at({0, 0.98f * t40, 1}), {}).weight.is_black());
+    EXPECT_TRUE(fy.emitter->sample_direction(at({0, 1.02f * t40, 1}), {}).weight.is_black());
+    EXPECT_FALSE(fy.emitter->sample_direction(at({1.96f * t40, 0, 1}), {}).weight.is_black());
     Loaded fl = load(fmt::format(R"(<emitter type="projector">{}</emitter>)",
                                  nearest_bitmap("irradiance", file)));
     float diag = std::sqrt(36.f * 36.f + 24.f * 24.f) / 100, dx = diag * 2 / std::sqrt(5.f);
-    EXPECT_FALSE(fl.emitter->sample_direction(at({0.98f * dx, 0, 1}), {}).second.is_black());
-    EXPECT_TRUE(fl.emitter->sample_direction(at({1.02f * dx, 0, 1}), {}).second.is_black());
+    EXPECT_FALSE(fl.emitter->sample_direction(at({0.98f * dx, 0, 1}), {}).weight.is_black());
+    EXPECT_TRUE(fl.emitter->sample_direction(at({1.02f * dx, 0, 1}), {}).weight.is_black());
     // A plain irradiance value has aspect 1, as in Mitsuba; power = pi * scale * E * area.
     Loaded c = load(R"(<emitter type="projector"><float name="fov" value="90"/>
         <rgb name="irradiance" value="0.5"/></emitter>)");
     EXPECT_NEAR(c.emitter->power(), Pi * 0.5 * 4, 1e-4);
-    EXPECT_FALSE(c.emitter->sample_direction(at({0.99f, 0.99f, 1}), {}).second.is_black());
+    EXPECT_FALSE(c.emitter->sample_direction(at({0.99f, 0.99f, 1}), {}).weight.is_black());
     // irradiance is required; fov and focal_length exclude each other.
     EXPECT_THROW(load(R"(<emitter type="projector"/>)"), Error);
     EXPECT_THROW(load(R"(<emitter type="projector"><rgb name="irradiance" value="1"/>
@@ -262,7 +262,7 @@ TEST(Projector, FollowsToWorld) {
     double mean = 0;
     for (int j = 0; j < 200; ++j)
         for (int i = 0; i < 200; ++i)
-            mean += l.emitter->sample_ray({}, {(i + 0.5f) / 200, (j + 0.5f) / 200}).second.mean();
+            mean += l.emitter->sample_ray({}, {(i + 0.5f) / 200, (j + 0.5f) / 200}).weight.mean();
     EXPECT_NEAR(mean / 40000, l.emitter->power(), 1e-3 * l.emitter->power());
 }
 

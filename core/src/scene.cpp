@@ -253,10 +253,10 @@ bool Scene::ray_test(const Ray &ray) const {
     return r.tfar < 0;
 }
 
-std::pair<const Emitter *, float> Scene::sample_emitter(float &u) const {
-    if (m_emitter_distr.empty()) return {nullptr, 0.f};
+EmitterChoice Scene::sample_emitter(float u) const {
+    if (m_emitter_distr.empty()) return {nullptr, 0.f, u};
     uint32_t i = m_emitter_distr.sample(u);
-    return {m_obj.emitters[i].get(), m_emitter_distr.pmf(i)};
+    return {m_obj.emitters[i].get(), m_emitter_distr.pmf(i), u};
 }
 
 float Scene::pdf_emitter(const Emitter *e) const {
@@ -264,15 +264,14 @@ float Scene::pdf_emitter(const Emitter *e) const {
     return it == m_embree->emitter_pmf.end() ? 0.f : it->second;
 }
 
-std::pair<DirectionSample, Color> Scene::sample_emitter_direction(const SurfaceInteraction &ref,
-                                                                  Point2f u,
-                                                                  bool test_visibility) const {
-    auto [em, pmf] = sample_emitter(u.x);
-    if (!em) return {{}, {}};
-    auto [ds, weight] = em->sample_direction(ref, u);
+WeightedDirectionSample Scene::sample_emitter_direction(const SurfaceInteraction &ref, Point2f u,
+                                                        bool test_visibility) const {
+    EmitterChoice pick = sample_emitter(u.x);
+    if (!pick.emitter) return {};
+    auto [ds, weight] = pick.emitter->sample_direction(ref, {pick.u, u.y});
     if (ds.pdf == 0 || weight.is_black()) return {ds, {}};
-    ds.pdf *= pmf;
-    weight = weight / pmf;
+    ds.pdf *= pick.pmf;
+    weight = weight / pick.pmf;
     if (test_visibility && !unoccluded(ref, ds)) return {ds, {}};
     return {ds, weight};
 }

@@ -155,13 +155,12 @@ private:
             }
             block.splat({s.film_pos.x * float(w), s.film_pos.y * float(h)}, value);
         };
-        float u = sampler.next_1d();
-        auto [em, pmf] = scene.sample_emitter(u);
-        if (!em || !(pmf > 0)) return 0;
+        EmitterChoice pick = scene.sample_emitter(sampler.next_1d());
+        if (!pick.emitter || !(pick.pmf > 0)) return 0;
 
         // The emitter seen directly (one path segment): a point on a surface emitter.
         Point2f u_pos = sampler.next_2d(), u_lens = sampler.next_2d();
-        auto it = shape_of.find(em);
+        auto it = shape_of.find(pick.emitter);
         if (!m_hide_emitters && it != shape_of.end()) {
             PositionSample ps = it->second->sample_position(u_pos);
             if (ps.pdf > 0) {
@@ -172,16 +171,17 @@ private:
                 auto [s, importance] = sensor.sample_direction(at, u_lens);
                 if (!importance.is_black()) {
                     at.wi = at.to_local(s.d);
-                    Color Le = em->eval(at);
+                    Color Le = pick.emitter->eval(at);
                     if (!Le.is_black() && !scene.ray_test(at.spawn_ray_to(s.p)))
-                        splat(s, Le * importance * (std::abs(dot(ps.n, s.d)) / (ps.pdf * pmf)));
+                        splat(s,
+                              Le * importance * (std::abs(dot(ps.n, s.d)) / (ps.pdf * pick.pmf)));
                 }
             }
         }
 
         Point2f u1 = sampler.next_2d(), u2 = sampler.next_2d();
-        auto [ray, power] = em->sample_ray(u1, u2);
-        Color beta = power / pmf;
+        auto [ray, power] = pick.emitter->sample_ray(u1, u2);
+        Color beta = power / pick.pmf;
         if (beta.is_black() || !beta.is_finite()) return bad;
         BSDFContext ctx;
         ctx.mode = TransportMode::Importance;

@@ -11,8 +11,6 @@
 #include "radiant/plugin.h"
 #include "radiant/sampler.h"
 
-#include <tuple>
-
 namespace radiant {
 
 class VolPathIntegrator final : public MonteCarloIntegrator {
@@ -173,26 +171,22 @@ private:
 
     /// Samples an emitter from `ref` and returns the sample with radiance/pdf attenuated by
     /// the media and null boundaries on the way (zero when anything else blocks it).
-    std::pair<DirectionSample, Color> sample_emitter(const Scene &scene, Sampler &sampler,
-                                                     const SurfaceInteraction &ref,
-                                                     const Medium *medium, int channel) const {
-        // Not a structured binding: the lambdas below capture `value`, and clang accepts a
-        // captured binding only from version 16 (Debian 12 has clang 14).
-        DirectionSample ds;
-        Color value;
-        std::tie(ds, value) = scene.sample_emitter_direction(ref, sampler.next_2d(), false);
-        if (!(ds.pdf > 0) || value.is_black()) return {ds, Color()};
+    WeightedDirectionSample sample_emitter(const Scene &scene, Sampler &sampler,
+                                           const SurfaceInteraction &ref, const Medium *medium,
+                                           int channel) const {
+        WeightedDirectionSample s = scene.sample_emitter_direction(ref, sampler.next_2d(), false);
+        if (!(s.ds.pdf > 0) || s.weight.is_black()) return {s.ds, Color()};
         media::walk_shadow_ray(
-            scene, ref, ds, medium,
+            scene, ref, s.ds, medium,
             [&](const Medium &m, const Ray &ray, float dist) {
-                value *= transmittance(m, ray, dist, sampler, channel);
-                return !value.is_black();
+                s.weight *= transmittance(m, ray, dist, sampler, channel);
+                return !s.weight.is_black();
             },
             [&](Color transmission) {
-                value *= transmission;
-                return !value.is_black();
+                s.weight *= transmission;
+                return !s.weight.is_black();
             });
-        return {ds, value};
+        return s;
     }
 
     static float nee_mis(float a, float b) { return NeeMis ? mis_power_heuristic(a, b) : 1.f; }

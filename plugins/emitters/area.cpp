@@ -15,8 +15,8 @@ public:
 
     void set_shape(const Shape *shape) override { m_shape = shape; }
 
-    std::pair<DirectionSample, Color> sample_direction(const SurfaceInteraction &ref,
-                                                       Point2f u) const override {
+    WeightedDirectionSample sample_direction(const SurfaceInteraction &ref,
+                                             Point2f u) const override {
         DirectionSample ds = m_shape->sample_direction(ref, u);
         if (ds.pdf <= 0 || dot(ds.d, ds.n) >= 0) return {ds, {}};
         SurfaceInteraction at;
@@ -34,7 +34,7 @@ public:
         return si.wi.z > 0 ? m_radiance->eval(si) : Color();
     }
 
-    std::pair<Ray, Color> sample_ray(Point2f u1, Point2f u2) const override {
+    EmitterRaySample sample_ray(Point2f u1, Point2f u2) const override {
         PositionSample ps = m_shape->sample_position(u1);
         if (ps.pdf <= 0) return {{}, {}};
         Frame frame(ps.n);

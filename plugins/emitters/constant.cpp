@@ -14,8 +14,8 @@ public:
 
     void set_scene(const Scene &scene) override { m_sphere = scene.bounding_sphere(); }
 
-    std::pair<DirectionSample, Color> sample_direction(const SurfaceInteraction &ref,
-                                                       Point2f u) const override {
+    WeightedDirectionSample sample_direction(const SurfaceInteraction &ref,
+                                             Point2f u) const override {
         DirectionSample ds;
         ds.d = warp::square_to_uniform_sphere(u);
         ds.n = -ds.d;
@@ -32,7 +32,7 @@ public:
     Color eval_environment(const Ray &) const override { return m_radiance; }
     float pdf_environment(Vector3f) const override { return warp::square_to_uniform_sphere_pdf(); }
 
-    std::pair<Ray, Color> sample_ray(Point2f u1, Point2f u2) const override {
+    EmitterRaySample sample_ray(Point2f u1, Point2f u2) const override {
         // A direction into the scene, then a point on the disk of the bounding sphere facing it.
         Vector3f d = -warp::square_to_uniform_sphere(u1);
         Frame frame(d);

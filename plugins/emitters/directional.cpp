@@ -26,8 +26,8 @@ public:
 
     void set_scene(const Scene &scene) override { m_sphere = scene.bounding_sphere(); }
 
-    std::pair<DirectionSample, Color> sample_direction(const SurfaceInteraction &ref,
-                                                       Point2f) const override {
+    WeightedDirectionSample sample_direction(const SurfaceInteraction &ref,
+                                             Point2f) const override {
         DirectionSample ds;
         ds.d = -m_direction;
         ds.n = m_direction;
@@ -41,7 +41,7 @@ public:
         return 0;
     }
 
-    std::pair<Ray, Color> sample_ray(Point2f u1, Point2f) const override {
+    EmitterRaySample sample_ray(Point2f u1, Point2f) const override {
         Frame frame(m_direction);
         Point2f disk = warp::square_to_uniform_disk_concentric(u1);
         Point3f o = m_sphere.center - m_direction * m_sphere.radius +

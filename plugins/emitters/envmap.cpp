@@ -47,8 +47,8 @@ public:
 
     void set_scene(const Scene &scene) override { m_sphere = scene.bounding_sphere(); }
 
-    std::pair<DirectionSample, Color> sample_direction(const SurfaceInteraction &ref,
-                                                       Point2f u) const override {
+    WeightedDirectionSample sample_direction(const SurfaceInteraction &ref,
+                                             Point2f u) const override {
         DirectionSample ds;
         if (m_marginal.empty()) return {ds, {}};
         float ux = u.x, uy = u.y;
@@ -78,7 +78,7 @@ public:
         return pdf_uv_dir(dir_to_uv(normalize(m_to_local.apply_vector(d))));
     }
 
-    std::pair<Ray, Color> sample_ray(Point2f u1, Point2f u2) const override {
+    EmitterRaySample sample_ray(Point2f u1, Point2f u2) const override {
         SurfaceInteraction at;
         at.p = m_sphere.center;
         auto [ds, w] = sample_direction(at, u1);

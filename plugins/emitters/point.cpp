@@ -19,8 +19,8 @@ public:
         m_flags = EmitterDeltaPosition;
     }
 
-    std::pair<DirectionSample, Color> sample_direction(const SurfaceInteraction &ref,
-                                                       Point2f) const override {
+    WeightedDirectionSample sample_direction(const SurfaceInteraction &ref,
+                                             Point2f) const override {
         DirectionSample ds = point_direction_sample(ref, m_position);
         if (ds.dist == 0) return {ds, {}};
         return {ds, m_intensity / (ds.dist * ds.dist)};
@@ -30,7 +30,7 @@ public:
         return 0;
     }
 
-    std::pair<Ray, Color> sample_ray(Point2f, Point2f u2) const override {
+    EmitterRaySample sample_ray(Point2f, Point2f u2) const override {
         return {Ray(m_position, warp::square_to_uniform_sphere(u2)), m_intensity * (4 * Pi)};
     }
 

@@ -30,8 +30,8 @@ public:
         m_flags = EmitterDeltaPosition;
     }
 
-    std::pair<DirectionSample, Color> sample_direction(const SurfaceInteraction &ref,
-                                                       Point2f) const override {
+    WeightedDirectionSample sample_direction(const SurfaceInteraction &ref,
+                                             Point2f) const override {
         DirectionSample ds = point_direction_sample(ref, m_position);
         Point3f local = m_local.apply_point(ref.p);
         if (ds.dist == 0 || !(local.z > 0)) return {ds, {}};
@@ -46,7 +46,7 @@ public:
     }
 
     /// Uniform over the image (Mitsuba samples the texture by its values: same expectation).
-    std::pair<Ray, Color> sample_ray(Point2f, Point2f u2) const override {
+    EmitterRaySample sample_ray(Point2f, Point2f u2) const override {
         Vector3f near((1 - 2 * u2.x) * m_tan_x, (1 - 2 * u2.y) * m_tan_y, 1);
         Vector3f d = normalize(m_to_world.apply_vector(normalize(near)));
         return {Ray(m_position, d), irradiance(u2) * (m_scale * Pi * m_sensor_area)};

@@ -34,8 +34,8 @@ public:
         m_flags = EmitterDeltaPosition;
     }
 
-    std::pair<DirectionSample, Color> sample_direction(const SurfaceInteraction &ref,
-                                                       Point2f) const override {
+    WeightedDirectionSample sample_direction(const SurfaceInteraction &ref,
+                                             Point2f) const override {
         DirectionSample ds = point_direction_sample(ref, m_position);
         if (ds.dist == 0) return {ds, {}};
         return {ds, emitted(-ds.d) / (ds.dist * ds.dist)};
@@ -45,7 +45,7 @@ public:
         return 0;
     }
 
-    std::pair<Ray, Color> sample_ray(Point2f, Point2f u2) const override {
+    EmitterRaySample sample_ray(Point2f, Point2f u2) const override {
         Vector3f local = warp::square_to_uniform_cone(u2, m_cos_cutoff);
         float pdf = warp::square_to_uniform_cone_pdf(local, m_cos_cutoff);
         Vector3f d = normalize(m_to_world.apply_vector(local));

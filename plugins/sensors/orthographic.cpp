@@ -25,7 +25,7 @@ public:
         if (!(m_area > 0)) throw props.error("to_world", "to_world flattens the sensor plane");
     }
 
-    std::pair<Ray, Color> sample_ray(Point2f pos, Point2f) const override {
+    SensorRaySample sample_ray(Point2f pos, Point2f) const override {
         Point3f near_cam(1 - 2 * pos.x, (1 - 2 * pos.y) / m_aspect, m_near);
         return {Ray(m_to_world.apply_point(near_cam), m_dir, 0, m_far - m_near), Color(1.f)};
     }
@@ -33,8 +33,8 @@ public:
     /// The one sensor point that sees `ref`: its projection on the near plane (a delta in
     /// direction, so the weight has no distance term). Mitsuba 3.6's orthographic camera has no
     /// such connection, so its `ptracer` cannot render through it.
-    std::pair<SensorDirectionSample, Color> sample_direction(const SurfaceInteraction &ref,
-                                                             Point2f) const override {
+    WeightedSensorDirectionSample sample_direction(const SurfaceInteraction &ref,
+                                                   Point2f) const override {
         Point3f c = m_to_world.inverse().apply_point(ref.p);
         float depth = (c.z - m_near) * m_z_scale;
         if (!(depth >= 0 && depth <= m_far - m_near)) return {{}, {}};

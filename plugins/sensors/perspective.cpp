@@ -23,7 +23,7 @@ public:
         m_origin = m_to_world.apply_point({0, 0, 0});
     }
 
-    std::pair<Ray, Color> sample_ray(Point2f pos, Point2f) const override {
+    SensorRaySample sample_ray(Point2f pos, Point2f) const override {
         Point3f near_cam((1 - 2 * pos.x) * m_tan.x * m_near, (1 - 2 * pos.y) * m_tan.y * m_near,
                          m_near);
         // Transform the offset from the origin, not the near point: subtracting the origin
@@ -33,8 +33,8 @@ public:
         return {Ray(m_origin, d / dist, dist, dist * (m_far / m_near)), Color(1.f)};
     }
 
-    std::pair<SensorDirectionSample, Color> sample_direction(const SurfaceInteraction &ref,
-                                                             Point2f) const override {
+    WeightedSensorDirectionSample sample_direction(const SurfaceInteraction &ref,
+                                                   Point2f) const override {
         Vector3f v = m_to_world.inverse().apply_vector(ref.p - m_origin);
         float dist = norm(v);
         if (!(v.z >= m_near && v.z <= m_far) || !(dist > 0)) return {{}, {}};

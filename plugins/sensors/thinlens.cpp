@@ -36,7 +36,7 @@ public:
         m_tan = read_fov(props, float(m_film->width()), float(m_film->height()));
     }
 
-    std::pair<Ray, Color> sample_ray(Point2f pos, Point2f aperture) const override {
+    SensorRaySample sample_ray(Point2f pos, Point2f aperture) const override {
         Point2f a = warp::square_to_uniform_disk_concentric(aperture);
         Vector3f lens(a.x * m_radius, a.y * m_radius, 0);
         Vector3f focus((1 - 2 * pos.x) * m_tan.x * m_focus, (1 - 2 * pos.y) * m_tan.y * m_focus,
@@ -49,8 +49,8 @@ public:
                 Color(1.f)};
     }
 
-    std::pair<SensorDirectionSample, Color> sample_direction(const SurfaceInteraction &ref,
-                                                             Point2f u) const override {
+    WeightedSensorDirectionSample sample_direction(const SurfaceInteraction &ref,
+                                                   Point2f u) const override {
         Point2f a = warp::square_to_uniform_disk_concentric(u);
         Point3f lens(a.x * m_radius, a.y * m_radius, 0);
         Vector3f v = m_to_world.inverse().apply_point(ref.p) - lens;

@@ -51,7 +51,7 @@ public:
 
     Color mean() const override { return m_mean; }
     std::optional<Color> maximum() const override { return m_max; }
-    std::pair<int, int> resolution() const override { return {m_w, m_h}; }
+    TextureResolution resolution() const override { return {m_w, m_h}; }
 
     /// The exact derivative of the bilinear (or, for nearest, piecewise constant) lookup.
     Vector2f eval_1_grad(const SurfaceInteraction &si) const override {

@@ -5,8 +5,7 @@
 #include "radiant/color.h"
 #include "radiant/interaction.h"
 #include "radiant/object.h"
-
-#include <utility>
+#include "radiant/ray.h"
 
 namespace radiant {
 
@@ -34,6 +33,22 @@ struct DirectionSample {
     bool delta = false;
 };
 
+/// What `Emitter::sample_direction` (and `Scene::sample_emitter_direction`) returns.
+struct WeightedDirectionSample {
+    DirectionSample ds;
+    /// The radiance arriving at the reference point from `ds.p`, divided by `ds.pdf`; zero
+    /// when sampling failed (or, from the scene, when the sample is occluded).
+    Color weight;
+};
+
+/// What `Emitter::sample_ray` returns: a ray leaving the emitter.
+struct EmitterRaySample {
+    Ray ray;
+    /// Power/pdf: the flux the ray carries, whose mean over samples is the emitter's power
+    /// (`power()` returns its channel mean); zero when sampling failed.
+    Color weight;
+};
+
 /// The sample of a light at point `p` seen from `ref`: delta, pdf 1, facing `ref`. Its `dist`
 /// is 0 when `p` coincides with `ref.p`.
 DirectionSample point_direction_sample(const SurfaceInteraction &ref, Point3f p);
@@ -49,8 +64,8 @@ public:
 
     /// Samples a point on the emitter seen from `ref`; returns it with radiance/pdf (zero when
     /// the sample failed). Visibility is not tested.
-    virtual std::pair<DirectionSample, Color> sample_direction(const SurfaceInteraction &ref,
-                                                               Point2f u) const = 0;
+    virtual WeightedDirectionSample sample_direction(const SurfaceInteraction &ref,
+                                                     Point2f u) const = 0;
     /// Density with which `sample_direction` from `ref` produces `ds` (zero for delta lights).
     virtual float pdf_direction(const SurfaceInteraction &ref, const DirectionSample &ds) const = 0;
     /// Radiance leaving a surface emitter at `si` towards `si.wi`.
@@ -60,7 +75,7 @@ public:
     /// Density of `sample_direction` for an infinite emitter in world direction `d`.
     virtual float pdf_environment(Vector3f d) const { return 0; }
     /// Samples a ray leaving the emitter; returns it with power/pdf.
-    virtual std::pair<Ray, Color> sample_ray(Point2f u1, Point2f u2) const = 0;
+    virtual EmitterRaySample sample_ray(Point2f u1, Point2f u2) const = 0;
     /// Total emitted power; weights the scene's emitter-sampling table.
     virtual float power() const = 0;
 

@@ -41,6 +41,17 @@ struct BoundingSphere {
     float radius = 1e-3f;
 };
 
+/// What `Scene::sample_emitter` returns.
+struct EmitterChoice {
+    /// Null when the scene has no emitter to pick.
+    const Emitter *emitter = nullptr;
+    /// The probability of picking `emitter`.
+    float pmf = 0;
+    /// The input sample rescaled to [0,1) within the picked emitter's share, for reuse: it is
+    /// independent of the pick.
+    float u = 0;
+};
+
 class Scene {
 public:
     /// Builds the BVH and the emitter table. The scene keeps the objects alive.
@@ -59,13 +70,14 @@ public:
     /// of its point, or along its direction for an infinitely distant one).
     bool unoccluded(const SurfaceInteraction &ref, const DirectionSample &ds) const;
 
-    /// Picks an emitter, half by power and half uniformly; returns it with its probability.
-    std::pair<const Emitter *, float> sample_emitter(float &u) const;
+    /// Picks an emitter for `u` in [0,1), half by power and half uniformly; returns it with
+    /// its probability and the reusable sample.
+    EmitterChoice sample_emitter(float u) const;
     float pdf_emitter(const Emitter *e) const;
     /// Picks an emitter and a point on it; returns the sample (pdf includes the pick) and
     /// radiance/pdf, zero when occluded and `test_visibility` is set.
-    std::pair<DirectionSample, Color>
-    sample_emitter_direction(const SurfaceInteraction &ref, Point2f u, bool test_visibility) const;
+    WeightedDirectionSample sample_emitter_direction(const SurfaceInteraction &ref, Point2f u,
+                                                     bool test_visibility) const;
     /// Solid-angle density of `sample_emitter_direction` for a point found by a ray.
     float pdf_emitter_direction(const SurfaceInteraction &ref, const DirectionSample &ds,
                                 const Emitter *e) const;

@@ -10,7 +10,6 @@
 #include "radiant/sampler.h"
 
 #include <memory>
-#include <utility>
 
 namespace radiant {
 
@@ -28,6 +27,23 @@ struct SensorDirectionSample {
     float dist = 0;
 };
 
+/// What `Sensor::sample_direction` returns.
+struct WeightedSensorDirectionSample {
+    SensorDirectionSample ds;
+    /// The importance weight, importance/pdf of the lens sample: a path arriving at the
+    /// reference point with throughput beta adds beta * f * weight at `ds.film_pos` (units as
+    /// `Sensor::sample_direction` says); zero where the point is outside the view.
+    Color weight;
+};
+
+/// What `Sensor::sample_ray` returns.
+struct SensorRaySample {
+    Ray ray;
+    /// The importance weight, importance/pdf of the ray, by which the radiance it brings back
+    /// is scaled (1 for the built-in sensors, which sample rays by their importance).
+    Color weight;
+};
+
 class Sensor : public Object {
 public:
     static constexpr PluginKind Kind = PluginKind::Sensor;
@@ -39,7 +55,7 @@ public:
 
     /// A ray through `film_pos` in [0,1]^2 (x right, y down) with an aperture sample; returns
     /// the ray and its importance weight.
-    virtual std::pair<Ray, Color> sample_ray(Point2f film_pos, Point2f aperture) const = 0;
+    virtual SensorRaySample sample_ray(Point2f film_pos, Point2f aperture) const = 0;
 
     /// Connects `ref` to the sensor with a lens sample `u` (light tracing). Returns the sensor
     /// point and the importance weight: what a path arriving at `ref` with throughput beta
@@ -47,8 +63,8 @@ public:
     /// pixel's value is (width * height / light paths) times the sum of what lands in it. The
     /// weight is zero where `ref` is outside the view (and for sensors that cannot be reached
     /// from a point, the default). Visibility is not tested.
-    virtual std::pair<SensorDirectionSample, Color> sample_direction(const SurfaceInteraction &ref,
-                                                                     Point2f u) const {
+    virtual WeightedSensorDirectionSample sample_direction(const SurfaceInteraction &ref,
+                                                           Point2f u) const {
         return {{}, {}};
     }
 

@@ -6,9 +6,15 @@
 #include "radiant/object.h"
 
 #include <optional>
-#include <utility>
 
 namespace radiant {
+
+/// What `Texture::resolution` returns.
+struct TextureResolution {
+    /// Texels across and down.
+    int width = 1;
+    int height = 1;
+};
 
 class Texture : public Object {
 public:
@@ -30,7 +36,7 @@ public:
     virtual std::optional<Color> maximum() const { return std::nullopt; }
     /// Width and height in texels of a bitmap-backed texture, (1, 1) otherwise, as Mitsuba's
     /// Texture::resolution (the `projector` emitter takes its aspect ratio from it).
-    virtual std::pair<int, int> resolution() const { return {1, 1}; }
+    virtual TextureResolution resolution() const { return {1, 1}; }
 };
 
 /// A uniform colour; what plain values of texture parameters become.
