@@ -47,7 +47,7 @@ Loaded &load(const std::string &name) {
     for (int y = 0; y < 256; ++y)
         for (int x = 0; x < 256; ++x)
             l.coherent.push_back(
-                sensor.sample_ray({(x + u(rng)) / 256, (y + u(rng)) / 256}, {0.5f, 0.5f}).first);
+                sensor.sample_ray({(x + u(rng)) / 256, (y + u(rng)) / 256}, {0.5f, 0.5f}).ray);
     return l;
 }
 
