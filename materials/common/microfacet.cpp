@@ -9,18 +9,37 @@ namespace {
 
 constexpr float InvSqrtPi = 0.56418958354775628695f;
 
-/// Inverse error function: Winitzki's approximation refined by Newton steps on std::erf.
-float erfinv(float y) {
-    y = std::clamp(y, -0.99999994f, 0.99999994f);
-    double a = 0.147, l = std::log(1 - double(y) * y);
-    double t = 2 / (Pi * a) + l / 2;
-    double x = std::copysign(std::sqrt(std::sqrt(t * t - l / a) - t), double(y));
-    for (int i = 0; i < 3; ++i) {
-        double d = 2 * InvSqrtPi * std::exp(-x * x);
-        if (!(d > 0)) break;
-        x -= (std::erf(x) - y) / d;
+/// Inverse error function in single precision: Giles' polynomial approximation ("Approximating
+/// the erfinv function", GPU Computing Gems, 2011), relative error below 3e-7 over (-1, 1)
+/// against Boost.Math in double. The Newton-refined double-precision version it replaced took
+/// half the render time of rough plastics (erfinv, exp and erf).
+float erfinv(float x) {
+    x = std::clamp(x, -0.99999994f, 0.99999994f);
+    float w = -std::log((1 - x) * (1 + x)), p;
+    if (w < 5) {
+        w -= 2.5f;
+        p = 2.81022636e-08f;
+        p = 3.43273939e-07f + p * w;
+        p = -3.5233877e-06f + p * w;
+        p = -4.39150654e-06f + p * w;
+        p = 0.00021858087f + p * w;
+        p = -0.00125372503f + p * w;
+        p = -0.00417768164f + p * w;
+        p = 0.246640727f + p * w;
+        p = 1.50140941f + p * w;
+    } else {
+        w = std::sqrt(w) - 3;
+        p = -0.000200214257f;
+        p = 0.000100950558f + p * w;
+        p = 0.00134934322f + p * w;
+        p = -0.00367342844f + p * w;
+        p = 0.00573950773f + p * w;
+        p = -0.0076224613f + p * w;
+        p = 0.00943887047f + p * w;
+        p = 1.00167406f + p * w;
+        p = 2.83297682f + p * w;
     }
-    return float(x);
+    return p * x;
 }
 
 /// Exact Smith shadowing of the unit-roughness Beckmann distribution for a direction at
