@@ -70,9 +70,10 @@ public:
     /// of its point, or along its direction for an infinitely distant one).
     bool unoccluded(const SurfaceInteraction &ref, const DirectionSample &ds) const;
 
-    /// Picks an emitter for `u` in [0,1), half by power and half uniformly; returns it with
-    /// its probability and the reusable sample.
+    /// Picks an emitter for `u` in [0,1) in proportion to the emitters' sampling weights; returns
+    /// it with its probability and the reusable sample.
     EmitterChoice sample_emitter(float u) const;
+    /// Probability with which `sample_emitter` picks `e` (0 for an emitter not in the scene).
     float pdf_emitter(const Emitter *e) const;
     /// Picks an emitter and a point on it; returns the sample (pdf includes the pick) and
     /// radiance/pdf, zero when occluded and `test_visibility` is set.
