@@ -68,11 +68,12 @@ std::vector<CheckResult> check_bsdf(const std::string &name, const PluginCheckOp
         Color a = energy_albedo(*bsdf, si, o.sample_count, bad),
               ai = energy_albedo(*bsdf, si, o.sample_count, bad_importance, 3,
                                  {TransportMode::Importance});
-        out.push_back(
-            {"white furnace: albedo <= 1, " + where,
-             pass_fail(std::max(a.max_value(), ai.max_value()) <= 1.005f && bad + bad_importance == 0),
-             fmt::format("radiance mode x eta^2 ({:.4f}, {:.4f}, {:.4f}), importance mode ({:.4f}, {:.4f}, {:.4f})",
-                         a.r, a.g, a.b, ai.r, ai.g, ai.b)});
+        out.push_back({"white furnace: albedo <= 1, " + where,
+                       pass_fail(std::max(a.max_value(), ai.max_value()) <= 1.005f &&
+                                 bad + bad_importance == 0),
+                       fmt::format("radiance mode x eta^2 ({:.4f}, {:.4f}, {:.4f}), importance "
+                                   "mode ({:.4f}, {:.4f}, {:.4f})",
+                                   a.r, a.g, a.b, ai.r, ai.g, ai.b)});
     }
     if (bsdf->flags() & Smooth)
         out.push_back({"reciprocity f(wi, wo) = f(wo, wi)", "info",

@@ -134,8 +134,7 @@ int info(const fs::path &file, const ParserOptions &opts) {
         if (const Mesh *m = s->as_mesh()) tris += m->triangle_count();
         emitters += s->emitter() != nullptr;
     }
-    std::printf("shapes      %zu (%llu triangles)\n", obj.shapes.size(),
-                (unsigned long long)tris);
+    std::printf("shapes      %zu (%llu triangles)\n", obj.shapes.size(), (unsigned long long)tris);
     std::printf("emitters    %zu\n", emitters);
     std::printf("plugins    ");
     for (const std::string &name : PluginRegistry::instance().loaded())
