@@ -1,8 +1,10 @@
 add_library(radiant-core SHARED
+  src/checkpoint.cpp
   src/compare.cpp
   src/discrete.cpp
   src/emitter.cpp
   src/error.cpp
+  src/error_estimate.cpp
   src/exr_file.cpp
   src/film.cpp
   src/image_io.cpp

@@ -5,12 +5,14 @@
 
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sys/wait.h>
+#include <thread>
 #include <unistd.h>
 
 namespace fs = std::filesystem;
@@ -92,6 +94,28 @@ std::pair<double, double> channel_mean(const Image &img, int c) {
         s += img.data[i], s2 += img.data[i] * img.data[i];
     double m = s / n;
     return {m, std::sqrt(std::max(s2 / n - m * m, 0.0) / n)};
+}
+
+int start_rendering(const std::vector<std::string> &args) {
+    pid_t pid = fork();
+    if (pid == 0) {
+        std::vector<char *> argv{const_cast<char *>(RADIANT_BINARY)};
+        for (const std::string &a : args) argv.push_back(const_cast<char *>(a.c_str()));
+        argv.push_back(nullptr);
+        execv(RADIANT_BINARY, argv.data());
+        _exit(127);
+    }
+    if (pid < 0) return pid;
+    auto threads = [pid] {
+        std::ifstream status("/proc/" + std::to_string(pid) + "/status");
+        for (std::string line; std::getline(status, line);)
+            if (line.starts_with("Threads:")) return std::stoi(line.substr(8));
+        return 0;
+    };
+    for (int i = 0; i < 600 && threads() < 2; ++i)
+        std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    std::this_thread::sleep_for(std::chrono::milliseconds(1000));
+    return pid;
 }
 
 std::string write_temp(const std::string &name, const std::string &text) {

@@ -8,6 +8,7 @@
 
 #include <string>
 #include <utility>
+#include <vector>
 
 namespace radiant::test {
 
@@ -43,6 +44,11 @@ RunResult run_radiant(const std::string &args, const std::string &env = {});
 /// named in `skips`, which must be skipped; a table without a passed check fails.
 void expect_passes(const std::vector<CheckResult> &results,
                    const std::vector<std::string> &skips = {});
+
+/// Starts the radiant program with `args` (no shell) and returns its pid once it has rendered
+/// for about a second: its worker threads exist only then, and a slow start (a sanitizer build)
+/// must not turn a signal into a kill before the handler is set.
+int start_rendering(const std::vector<std::string> &args);
 
 /// Writes `text` to a fresh file in the test's temporary folder; returns its path.
 std::string write_temp(const std::string &name, const std::string &text);

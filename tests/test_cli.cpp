@@ -10,7 +10,6 @@
 #include <filesystem>
 #include <fstream>
 #include <sys/wait.h>
-#include <thread>
 #include <unistd.h>
 
 using namespace radiant;
@@ -89,24 +88,8 @@ TEST(Cli, InterruptStopsQuicklyAndWritesWhatWasRendered) {
         "slow.xml",
         test::scene_xml(R"(<shape type="sphere"/><emitter type="constant"/>)", 128, 1000000));
     std::string out = std::filesystem::path(file).parent_path() / "slow.exr";
-    pid_t pid = fork();
-    ASSERT_GE(pid, 0);
-    if (pid == 0) {
-        execl(RADIANT_BINARY, RADIANT_BINARY, "render", file.c_str(), "-o", out.c_str(), "-q",
-              nullptr);
-        _exit(127);
-    }
-    // Interrupt once rendering has run a while: the worker threads exist only then, and a slow
-    // start (a sanitizer build) must not turn this into a kill before the handler is set.
-    auto threads = [pid] {
-        std::ifstream status("/proc/" + std::to_string(pid) + "/status");
-        for (std::string line; std::getline(status, line);)
-            if (line.starts_with("Threads:")) return std::stoi(line.substr(8));
-        return 0;
-    };
-    for (int i = 0; i < 600 && threads() < 2; ++i)
-        std::this_thread::sleep_for(std::chrono::milliseconds(50));
-    std::this_thread::sleep_for(std::chrono::milliseconds(1000));
+    pid_t pid = test::start_rendering({"render", file, "-o", out, "-q"});
+    ASSERT_GT(pid, 0);
     auto sent = std::chrono::steady_clock::now();
     kill(pid, SIGINT);
     int status = 0;
@@ -117,15 +100,17 @@ TEST(Cli, InterruptStopsQuicklyAndWritesWhatWasRendered) {
     EXPECT_EQ(WEXITSTATUS(status), 130);
     Image img = read_image(out);
     EXPECT_EQ(img.metadata["radiant:interrupted"], "true");
-    // Pixels reached before the interrupt hold their own mean; the rest are 0.
-    size_t rendered = 0;
+    EXPECT_EQ(img.metadata["radiant:stopped_by"], "interrupt");
+    // The completed passes are kept: every pixel has the same 2^k - 1 samples.
+    int spp = std::stoi(img.metadata["radiant:spp"]);
+    EXPECT_GT(spp, 0);
+    EXPECT_EQ((spp + 1) & spp, 0) << spp;
     for (int y = 0; y < img.height; ++y)
         for (int x = 0; x < img.width; ++x) {
             float v = img.pixel(x, y)[0];
             EXPECT_TRUE(std::isfinite(v));
-            rendered += v > 0;
+            EXPECT_GT(v, 0);
         }
-    EXPECT_GT(rendered, 0u);
 }
 
 TEST(Cli, InfoCountsShapesAndEmittersWithoutBuildingTheScene) {

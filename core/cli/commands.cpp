@@ -1,5 +1,6 @@
 #include "commands.h"
 #include "progress.h"
+#include "radiant/checkpoint.h"
 #include "radiant/compare.h"
 #include "radiant/image_io.h"
 #include "radiant/logging.h"
@@ -11,6 +12,8 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <unistd.h>
@@ -20,19 +23,24 @@ namespace fs = std::filesystem;
 namespace radiant::cli {
 
 static std::atomic<bool> g_interrupted{false};
+static std::atomic<int> g_signal{0};
 
-extern "C" void on_sigint(int) {
+extern "C" void on_stop_signal(int sig) {
+    g_signal = sig;
     g_interrupted = true;
 }
 
 int render(const RenderArgs &args) {
     set_quiet(args.quiet);
-    Scene scene(load_scene_file(args.scene, args.parser));
+    std::vector<fs::path> inputs;
+    Scene scene(load_scene_file(args.scene, args.parser, &inputs));
     std::vector<fs::path> outputs = args.outputs;
     if (outputs.empty()) outputs.push_back(args.scene.stem().string() + ".exr");
     // Check outputs and view before spending time on the render.
-    bool display = false;
-    for (const fs::path &out : outputs) {
+    bool display = !args.preview.empty();
+    std::vector<fs::path> written = outputs;
+    if (!args.preview.empty()) written.push_back(args.preview);
+    for (const fs::path &out : written) {
         std::string ext = out.extension().string();
         if (ext != ".exr" && ext != ".png" && ext != ".jpg" && ext != ".jpeg")
             throw Error(fmt::format("cannot write '{}': the format must be .exr, .png or .jpg",
@@ -52,29 +60,77 @@ int render(const RenderArgs &args) {
                                 fmt::join(views, ", ")));
 
     Film &film = scene.sensor().film();
-    uint64_t total =
-        uint64_t(film.width()) * film.height() * scene.sensor().sampler().sample_count();
-    ProgressBar bar(!args.quiet && isatty(STDERR_FILENO), total);
+    const Sampler &sampler = scene.sensor().sampler();
+    Integrator &integrator = scene.integrator();
+    const bool sample_based = dynamic_cast<SamplingIntegrator *>(&integrator) != nullptr;
+    const bool want_state = args.checkpoint_every > 0 || !args.resume.empty();
+    if (want_state && !sample_based)
+        throw Error(fmt::format("--checkpoint and --resume need a sample-based integrator; "
+                                "'{}' is not one",
+                                integrator.plugin_name()));
+    if (!args.preview.empty() && !sample_based)
+        throw Error(fmt::format("--preview needs a sample-based integrator; '{}' is not one",
+                                integrator.plugin_name()));
+    if (args.target_error > 0 && !sample_based)
+        throw Error(fmt::format("--target-error needs a sample-based integrator; '{}' is not one",
+                                integrator.plugin_name()));
+    CheckpointKey key;
+    RenderState resumed;
+    fs::path state_file = outputs.front().string() + ".state";
+    if (want_state) key = checkpoint_key(inputs, args.parser, sampler.seed());
+    if (!args.resume.empty()) resumed = read_checkpoint(args.resume, key);
+
+    const uint64_t pixels = uint64_t(film.width()) * film.height();
+    ProgressBar bar(!args.quiet && isatty(STDERR_FILENO), pixels * sampler.sample_count());
+    bar.set_budgets(sampler.sample_count(), args.time, args.target_error);
     RenderOptions opts;
     opts.threads = args.threads;
     opts.cancel = &g_interrupted;
     opts.progress = [&](double f) { bar.update(f); };
-    std::signal(SIGINT, on_sigint);
+    opts.passes.fixed_spp = args.pass_spp;
+    opts.time_budget = args.time;
+    opts.target_error = args.target_error;
+    if (!args.resume.empty()) opts.resume = &resumed;
+    const auto start = std::chrono::steady_clock::now();
+    auto since_start = [&] {
+        return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    };
+    double last_checkpoint = 0, last_preview = 0;
+    opts.after_pass = [&](const PassReport &r) {
+        bar.set_pass(r.passes, r.spp, r.error);
+        double t = since_start();
+        // The last call saves the completed passes, also after an interrupt.
+        if (args.checkpoint_every > 0 && (r.last || t - last_checkpoint >= args.checkpoint_every)) {
+            write_checkpoint(state_file, key, *r.state);
+            last_checkpoint = t;
+        }
+        if (!args.preview.empty() && !r.last && t - last_preview >= args.preview_every) {
+            write_image(film.develop(), args.preview, args.view);
+            last_preview = t;
+        }
+        return true;
+    };
+    std::signal(SIGINT, on_stop_signal);
+    std::signal(SIGTERM, on_stop_signal);
 
-    Integrator &integrator = scene.integrator();
     integrator.preprocess(scene);
     RenderStats stats = integrator.render(scene, opts);
     bar.finish();
     std::signal(SIGINT, SIG_DFL);
+    std::signal(SIGTERM, SIG_DFL);
 
     Image img = film.develop();
     img.metadata["radiant:version"] = RADIANT_VERSION;
     img.metadata["radiant:integrator"] = integrator.plugin_name();
     img.metadata["radiant:spp"] = std::to_string(stats.spp);
-    img.metadata["radiant:seed"] = std::to_string(scene.sensor().sampler().seed());
+    img.metadata["radiant:seed"] = std::to_string(sampler.seed());
     img.metadata["radiant:seconds"] = fmt::format("{:.3f}", stats.seconds);
     img.metadata["radiant:invalid_samples"] = std::to_string(stats.invalid_samples);
     img.metadata["radiant:interrupted"] = stats.cancelled ? "true" : "false";
+    img.metadata["radiant:stopped_by"] = stop_reason_name(stats.stopped_by);
+    if (sample_based) img.metadata["radiant:passes"] = std::to_string(stats.passes);
+    if (std::isfinite(stats.error_estimate))
+        img.metadata["radiant:error_estimate"] = fmt::format("{:.6g}", stats.error_estimate);
     for (const fs::path &out : outputs) write_image(img, out, args.view);
 
     if (stats.invalid_samples > 0)
@@ -82,7 +138,8 @@ int render(const RenderArgs &args) {
     radiant::info("{}x{}, {} spp, {:.2f} s, {:.3g} samples/s{} -> {}", film.width(), film.height(),
                   stats.spp, stats.seconds, double(stats.samples) / std::max(stats.seconds, 1e-9),
                   stats.cancelled ? " (interrupted)" : "", outputs.front().string());
-    return stats.cancelled ? 130 : 0;
+    if (!stats.cancelled) return 0;
+    return g_signal == SIGTERM ? 143 : 130;
 }
 
 int compare(const CompareArgs &args) {

@@ -17,6 +17,15 @@ struct RenderArgs {
     /// OpenColorIO view for .png/.jpg outputs.
     std::string view = "sRGB";
     bool quiet = false;
+    /// Budgets (0: none): seconds, estimated relMSE; fixed pass size in spp (0: doubling).
+    double time = 0, target_error = 0;
+    uint32_t pass_spp = 0;
+    /// Seconds between checkpoints to OUT.state (0: none), and a state to continue from.
+    double checkpoint_every = 0;
+    std::filesystem::path resume;
+    /// A display-referred preview written every `preview_every` seconds, between passes.
+    std::filesystem::path preview;
+    double preview_every = 10;
 };
 
 /// Renders a scene and writes every output; returns the process exit code.

@@ -7,6 +7,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <cmath>
 #include <cstdio>
 
 using namespace radiant;
@@ -49,6 +50,20 @@ int main(int argc, char **argv) {
     render->add_option("--integrator", ra.parser.integrator, "Integrator plugin to use instead");
     render->add_flag("--lenient", lenient, "Unknown scene parameters warn instead of failing");
     render->add_flag("-q,--quiet", ra.quiet, "No progress or information on stderr");
+    render->add_option("--time", ra.time,
+                       "Seconds: start no pass that would end later (sample-based integrators; "
+                       "the light tracer stops between chunks, sppm between passes)");
+    render->add_option("--target-error", ra.target_error,
+                       "Stop once the estimated relMSE of the image is below this");
+    render->add_option("--pass-spp", ra.pass_spp,
+                       "Samples per pass (default: doubling, 1, 2, 4, ...)");
+    render->add_option("--checkpoint", ra.checkpoint_every,
+                       "Seconds between saves of a resumable state to OUT.state (also on "
+                       "Ctrl-C and SIGTERM)");
+    render->add_option("--resume", ra.resume, "Continue from a state saved by --checkpoint");
+    render->add_option("--preview", ra.preview, "PNG written during the render");
+    render->add_option("--preview-every", ra.preview_every,
+                       "Seconds between previews (default 10)");
     add_defines(*render, defines);
     for (CLI::App *sub : {render}) sub->add_option("--plugin-path", plugin_path)->take_all();
 
@@ -138,6 +153,18 @@ int main(int argc, char **argv) {
             if (ra.threads < 0)
                 throw Error(
                     fmt::format("--threads must be 0 (every core) or more, got {}", ra.threads));
+            auto positive = [](const char *name, double v) {
+                if (!(v >= 0) || !std::isfinite(v))
+                    throw Error(fmt::format("{} must be a positive number, got {}", name, v));
+            };
+            positive("--time", ra.time);
+            positive("--target-error", ra.target_error);
+            positive("--checkpoint", ra.checkpoint_every);
+            positive("--preview-every", ra.preview_every);
+            if (render->count("--preview-every") && ra.preview.empty())
+                throw Error("--preview-every needs --preview FILE.png");
+            if (!ra.preview.empty() && ra.preview.extension() != ".png")
+                throw Error(fmt::format("--preview '{}' must be a .png", ra.preview.string()));
             ra.parser = parse_defines(defines, ra.parser);
             ra.outputs.assign(outputs.begin(), outputs.end());
             return cli::render(ra);

@@ -1,6 +1,7 @@
 #include "radiant/film.h"
 #include "radiant/plugin_registry.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace radiant {
@@ -95,10 +96,20 @@ Film::Film(const Properties &props) {
         throw props.error("", "reconstruction filters wider than 15 pixels are not supported");
 }
 
+bool ImageBlock::set_sums(const std::vector<double> &sums) {
+    if (sums.size() != m_data.size()) return false;
+    m_data = sums;
+    return true;
+}
+
 void Film::prepare(bool moments, const std::vector<std::string> &aovs) {
     m_moments = moments;
     m_aovs = aovs;
     m_data.assign(size_t(m_width) * m_height * ((moments ? 7 : 4) + aovs.size()), 0.0);
+}
+
+void Film::clear() {
+    std::fill(m_data.begin(), m_data.end(), 0.0);
 }
 
 std::unique_ptr<ImageBlock> Film::create_block(int ox, int oy, int w, int h) const {

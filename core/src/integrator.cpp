@@ -1,10 +1,13 @@
 #include "radiant/integrator.h"
+#include "error_estimate.h"
+#include "radiant/error.h"
 #include "radiant/scene.h"
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -14,38 +17,121 @@ namespace radiant {
 
 static constexpr int TileSize = 32;
 
+uint32_t PassSchedule::next_end(uint32_t begin, uint32_t spp, uint64_t pixels) const {
+    uint64_t size = fixed_spp;
+    if (size == 0) {
+        // Doubling: the pass that starts at 2^k - 1 has 2^k samples, up to the cap.
+        uint64_t cap = 1;
+        while (2 * cap * std::max<uint64_t>(pixels, 1) <= max_pass_samples) cap *= 2;
+        size = std::min<uint64_t>(uint64_t(begin) + 1, cap);
+    }
+    return uint32_t(std::min<uint64_t>(uint64_t(begin) + size, spp));
+}
+
+const char *stop_reason_name(StopReason reason) {
+    switch (reason) {
+    case StopReason::Samples:
+        return "spp";
+    case StopReason::Time:
+        return "time";
+    case StopReason::Error:
+        return "error";
+    case StopReason::Interrupted:
+        return "interrupt";
+    }
+    return "?";
+}
+
+double Integrator::time_budget(const RenderOptions &opts) const {
+    double budget = opts.time_budget;
+    if (m_timeout > 0 && (budget <= 0 || m_timeout < budget)) budget = m_timeout;
+    return budget;
+}
+
 RenderStats SamplingIntegrator::render(const Scene &scene, const RenderOptions &opts) {
-    auto start = std::chrono::steady_clock::now();
+    auto now = [&] {
+        if (opts.clock) return opts.clock();
+        return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
+            .count();
+    };
+    const double start = now();
     const Sensor &sensor = scene.sensor();
     Film &film = sensor.film();
     const Sampler &proto = sensor.sampler();
     const std::vector<std::string> aovs = aov_names();
+    const bool estimate = opts.target_error > 0;
     film.prepare(wants_moments(), aovs);
 
     const int w = film.width(), h = film.height();
     const int tx = (w + TileSize - 1) / TileSize, ty = (h + TileSize - 1) / TileSize;
     const size_t tiles = size_t(tx) * ty;
+    const uint64_t pixels = uint64_t(w) * h;
     const uint32_t spp = proto.sample_count();
+    const double budget = time_budget(opts);
 
-    std::vector<std::unique_ptr<ImageBlock>> finished(tiles);
-    size_t next_merge = 0;
-    std::mutex merge_mutex;
+    RenderState state;
+    std::vector<std::unique_ptr<ImageBlock>> blocks(tiles);
+    std::vector<ErrorTile> errors;
+    for (size_t t = 0; t < tiles; ++t) {
+        int ox = int(t % tx) * TileSize, oy = int(t / tx) * TileSize;
+        int bw = std::min(TileSize, w - ox), bh = std::min(TileSize, h - oy);
+        blocks[t] = film.create_block(ox, oy, bw, bh);
+        if (estimate) errors.emplace_back(bw, bh);
+    }
+    if (opts.resume) {
+        const RenderState &r = *opts.resume;
+        if (r.tiles.size() != tiles)
+            fail("the saved state has {} tiles, this film {}", r.tiles.size(), tiles);
+        for (size_t t = 0; t < tiles; ++t)
+            if (!blocks[t]->set_sums(r.tiles[t]))
+                fail("the saved state's tile {} does not fit this film", t);
+        if (estimate && r.moments.size() != tiles)
+            fail("the saved state has no error estimate (it was rendered without a target "
+                 "error)");
+        for (size_t t = 0; t < errors.size(); ++t) {
+            if (r.moments[t].size() != errors[t].sums().size())
+                fail("the saved state's tile {} does not fit this film", t);
+            errors[t].sums() = r.moments[t];
+        }
+        state.spp = std::min(r.spp, spp);
+    }
+    // Each tile's sums at the start of the pass, restored when an interrupt cuts the pass.
+    std::vector<std::vector<double>> snapshot(tiles), error_snapshot(errors.size());
+    std::vector<char> touched(tiles);
+
+    auto stop = [&] { return opts.cancel && opts.cancel->load(std::memory_order_relaxed); };
     std::atomic<uint64_t> invalid{0}, samples{0};
-    std::atomic<bool> cancelled{false};
+    const uint64_t resumed = pixels * state.spp, wanted = pixels * spp;
+    // Progress is paced by the steady clock, so that `opts.clock` is read once per pass only.
+    std::mutex progress_mutex;
+    auto last_progress = std::chrono::steady_clock::now();
+    auto report_progress = [&](bool force) {
+        if (!opts.progress) return;
+        std::unique_lock lock(progress_mutex, std::try_to_lock);
+        if (!lock && !force) return;
+        if (!lock) lock.lock();
+        auto t = std::chrono::steady_clock::now();
+        if (!force && t - last_progress < std::chrono::milliseconds(100)) return;
+        last_progress = t;
+        opts.progress(wanted ? double(resumed + samples.load()) / double(wanted) : 1.0);
+    };
 
-    auto render_tile = [&](size_t tile) {
+    auto render_tile = [&](size_t tile, uint32_t s0, uint32_t s1) {
+        ImageBlock &block = *blocks[tile];
+        snapshot[tile] = block.sums();
+        ErrorTile *error = estimate ? &errors[tile] : nullptr;
+        if (error) error_snapshot[tile] = error->sums();
+        touched[tile] = 1;
         int ox = int(tile % tx) * TileSize, oy = int(tile / tx) * TileSize;
         int bw = std::min(TileSize, w - ox), bh = std::min(TileSize, h - oy);
-        auto block = film.create_block(ox, oy, bw, bh);
         auto sampler = proto.clone();
         std::vector<float> aov(aovs.size());
-        uint64_t bad = 0, taken = 0;
-        // Checked every sample so that an interrupt stops within a fraction of a second; a
-        // pixel cut short is normalized by the samples it has.
-        auto stop = [&] { return opts.cancel && opts.cancel->load(std::memory_order_relaxed); };
+        uint64_t bad = 0;
+        // Checked every sample so that an interrupt stops within a fraction of a second.
         for (int y = oy; y < oy + bh && !stop(); ++y) {
+            uint64_t taken = 0;
             for (int x = ox; x < ox + bw && !stop(); ++x) {
-                for (uint32_t s = 0; s < spp && !stop(); ++s) {
+                for (uint32_t s = s0; s < s1 && !stop(); ++s) {
                     sampler->start(uint32_t(x), uint32_t(y), s);
                     Point2f pos = Point2f(float(x), float(y)) + sampler->next_2d();
                     Point2f aperture = sampler->next_2d();
@@ -58,40 +144,101 @@ RenderStats SamplingIntegrator::render(const Scene &scene, const RenderOptions &
                         ++bad;
                         continue;
                     }
-                    block->put(pos, L, aov.data());
+                    block.put(pos, L, aov.data());
+                    if (error) error->add(x - ox, y - oy, s, L);
                 }
             }
+            samples += taken;
+            report_progress(false);
         }
-        invalid += bad, samples += taken;
-        if (stop()) cancelled = true;
-        // Merge in tile order, whatever order the tiles finish in: the sums are then the same
-        // at every thread count.
-        std::lock_guard lock(merge_mutex);
-        finished[tile] = std::move(block);
-        while (next_merge < tiles && finished[next_merge]) {
-            film.put_block(*finished[next_merge]);
-            finished[next_merge].reset();
-            ++next_merge;
-            if (opts.progress) opts.progress(double(next_merge) / double(tiles));
-        }
+        invalid += bad;
     };
 
-    tbb::task_arena arena(opts.threads > 0 ? opts.threads : tbb::task_arena::automatic);
-    arena.execute([&] {
-        tbb::parallel_for(
-            tbb::blocked_range<size_t>(0, tiles, 1),
-            [&](const tbb::blocked_range<size_t> &r) {
-                for (size_t t = r.begin(); t != r.end(); ++t) render_tile(t);
-            },
-            tbb::simple_partitioner());
-    });
-
     RenderStats stats;
-    stats.spp = spp;
+    stats.error_estimate = std::numeric_limits<double>::quiet_NaN();
+    stats.stopped_by = StopReason::Samples;
+    // The state of the completed passes, for the after-pass hook.
+    auto report = [&](bool last, double seconds) {
+        state.tiles.resize(tiles);
+        for (size_t k = 0; k < tiles; ++k) state.tiles[k] = blocks[k]->sums();
+        state.moments.resize(errors.size());
+        for (size_t k = 0; k < errors.size(); ++k) state.moments[k] = errors[k].sums();
+        PassReport r;
+        r.passes = stats.passes, r.spp = state.spp;
+        r.samples = samples.load(), r.seconds = seconds;
+        r.error = stats.error_estimate;
+        r.last = last;
+        r.state = &state;
+        return r;
+    };
+    double last_pass_rate = 0, pass_start = start; // seconds per sample of the last pass
+    tbb::task_arena arena(opts.threads > 0 ? opts.threads : tbb::task_arena::automatic);
+    while (state.spp < spp) {
+        const uint32_t s0 = state.spp, s1 = opts.passes.next_end(s0, spp, pixels);
+        std::fill(touched.begin(), touched.end(), 0);
+        arena.execute([&] {
+            tbb::parallel_for(
+                tbb::blocked_range<size_t>(0, tiles, 1),
+                [&](const tbb::blocked_range<size_t> &r) {
+                    for (size_t t = r.begin(); t != r.end() && !stop(); ++t) render_tile(t, s0, s1);
+                },
+                tbb::simple_partitioner());
+        });
+        if (stop()) {
+            // Keep the completed passes only: every pixel then has the same samples.
+            for (size_t t = 0; t < tiles; ++t)
+                if (touched[t]) {
+                    blocks[t]->set_sums(snapshot[t]);
+                    if (estimate) errors[t].sums() = error_snapshot[t];
+                }
+            stats.stopped_by = StopReason::Interrupted;
+            stats.cancelled = true;
+            break;
+        }
+        state.spp = s1;
+        ++stats.passes;
+        const double t = now();
+        last_pass_rate = (t - pass_start) / double(uint64_t(s1 - s0) * pixels);
+        pass_start = t;
+        // Merge in tile order, whatever order the tiles finished in: the sums are then the same
+        // at every thread count.
+        film.clear();
+        for (const auto &b : blocks) film.put_block(*b);
+        if (estimate) {
+            double sum = 0;
+            uint64_t count = 0;
+            for (const ErrorTile &e : errors) sum += e.relmse_sum(count);
+            stats.error_estimate =
+                count ? sum / double(count) : std::numeric_limits<double>::quiet_NaN();
+        }
+        if (opts.after_pass && !opts.after_pass(report(false, t - start))) {
+            stats.stopped_by = StopReason::Interrupted;
+            stats.cancelled = true;
+            break;
+        }
+        if (state.spp >= spp) break;
+        if (estimate && stats.error_estimate <= opts.target_error) {
+            stats.stopped_by = StopReason::Error;
+            break;
+        }
+        const uint32_t next = opts.passes.next_end(state.spp, spp, pixels) - state.spp;
+        if (budget > 0 && t - start + last_pass_rate * double(uint64_t(next) * pixels) > budget) {
+            stats.stopped_by = StopReason::Time;
+            break;
+        }
+    }
+    if (stats.cancelled || stats.passes == 0) {
+        film.clear();
+        for (const auto &b : blocks) film.put_block(*b);
+    }
+    const double end = now();
+    if (opts.after_pass) opts.after_pass(report(true, end - start));
+    report_progress(true);
+
+    stats.spp = state.spp;
     stats.samples = samples;
     stats.invalid_samples = invalid;
-    stats.cancelled = cancelled;
-    stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    stats.seconds = end - start;
     return stats;
 }
 

@@ -8,6 +8,7 @@
 
 #include <pugixml.hpp>
 
+#include <algorithm>
 #include <charconv>
 #include <fstream>
 #include <optional>
@@ -27,6 +28,9 @@ public:
     explicit Parser(const ParserOptions &opts) : m_opts(opts) {
         for (auto &[k, v] : opts.defines) m_params[k] = v;
     }
+
+    /// Every file the scene names (includes, meshes, textures, spectra), in the order read.
+    std::vector<fs::path> inputs;
 
     SceneObjects parse(const std::string &text, const std::string &name, const fs::path &dir) {
         File &f = load(text, name, dir);
@@ -90,10 +94,13 @@ private:
 
     fs::path resolve(const std::string &file) {
         fs::path p(file);
-        if (p.is_absolute()) return p;
-        for (auto it = m_search.rbegin(); it != m_search.rend(); ++it)
-            if (fs::exists(*it / p)) return *it / p;
-        return m_search.empty() ? p : m_search.front() / p;
+        if (!p.is_absolute()) {
+            auto it = std::find_if(m_search.rbegin(), m_search.rend(),
+                                   [&](const fs::path &dir) { return fs::exists(dir / p); });
+            p = it != m_search.rend() ? *it / p : m_search.empty() ? p : m_search.front() / p;
+        }
+        inputs.push_back(p);
+        return p;
     }
 
     /// Parses a property element into `props`; returns false when `n` is not one.
@@ -374,12 +381,19 @@ private:
 
 } // namespace
 
-SceneObjects load_scene_file(const fs::path &file, const ParserOptions &opts) {
+SceneObjects load_scene_file(const fs::path &file, const ParserOptions &opts,
+                             std::vector<fs::path> *inputs) {
     std::ifstream in(file, std::ios::binary);
     if (!in) throw Error(fmt::format("cannot read scene file '{}'", file.string()));
     std::string text((std::istreambuf_iterator<char>(in)), {});
     fs::path dir = fs::absolute(file).parent_path();
-    return Parser(opts).parse(text, file.string(), dir);
+    Parser parser(opts);
+    SceneObjects objects = parser.parse(text, file.string(), dir);
+    if (inputs) {
+        *inputs = {file};
+        inputs->insert(inputs->end(), parser.inputs.begin(), parser.inputs.end());
+    }
+    return objects;
 }
 
 SceneObjects load_scene_string(const std::string &xml, const ParserOptions &opts,

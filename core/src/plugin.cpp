@@ -1,5 +1,6 @@
 #include "mitsuba_plugins.h"
 #include "radiant/emitter.h"
+#include "radiant/integrator.h"
 #include "radiant/logging.h"
 #include "radiant/plugin_registry.h"
 
@@ -180,6 +181,14 @@ ObjectPtr PluginRegistry::create(const std::string &name, PluginKind kind, const
             throw Error(fmt::format("sampling_weight must be finite and >= 0, not {}", weight),
                         props.location(), name);
         static_cast<Emitter &>(*obj).set_sampling_weight(weight);
+    }
+    if (kind == PluginKind::Integrator) {
+        // Mitsuba's timeout (seconds; negative or 0: none) is read for every integrator.
+        float timeout = props.get_float("timeout", -1.f);
+        if (!std::isfinite(timeout))
+            throw Error(fmt::format("timeout must be finite, not {}", timeout), props.location(),
+                        name);
+        static_cast<Integrator &>(*obj).set_timeout(std::max(timeout, 0.f));
     }
     props.check_unused(m_lenient || lenient, [](const std::string &msg) { warn("{}", msg); });
     return obj;

@@ -76,16 +76,27 @@ public:
 
         RenderStats stats;
         uint32_t done = 0;
+        const double budget = time_budget(opts);
         tbb::task_arena arena(opts.threads > 0 ? opts.threads : tbb::task_arena::automatic);
         arena.execute([&] {
             for (uint32_t pass = 0; pass < passes; ++pass) {
                 if (opts.cancel && opts.cancel->load()) {
                     stats.cancelled = true;
+                    stats.stopped_by = StopReason::Interrupted;
                     break;
                 }
+                auto pass_start = Clock::now();
                 run_pass(scene, emitters, pass, t);
                 ++done;
                 if (opts.progress) opts.progress(double(done) / passes);
+                // A time budget ends the render before a pass that would not fit.
+                auto now = Clock::now();
+                if (budget > 0 &&
+                    std::chrono::duration<double>((now - start) + (now - pass_start)).count() >
+                        budget) {
+                    stats.stopped_by = pass + 1 < passes ? StopReason::Time : stats.stopped_by;
+                    break;
+                }
             }
         });
 
@@ -110,6 +121,7 @@ public:
              done, m_photons, done ? double(t.stored) / done : 0.0, sizeof(PhotonRecord), t.camera,
              t.photons, t.grid, t.gather);
         stats.spp = done;
+        stats.passes = done;
         stats.samples = uint64_t(done) * n;
         stats.seconds = seconds_since(start);
         return stats;

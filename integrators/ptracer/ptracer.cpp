@@ -97,14 +97,26 @@ public:
         // Chunks run in windows of twice the thread count: a block waits for every earlier one
         // to merge, so this bounds the film-sized blocks alive at once.
         const uint64_t window = 2 * uint64_t(std::max(1, arena.max_concurrency()));
+        // A time budget ends the render before a window that would not fit; the image is
+        // normalised by the paths traced, so it stays unbiased.
+        const double budget = time_budget(opts);
+        bool over_time = false;
         arena.execute([&] {
-            for (uint64_t c0 = 0; c0 < chunks && !stop(); c0 += window)
+            auto window_start = std::chrono::steady_clock::now();
+            for (uint64_t c0 = 0; c0 < chunks && !stop() && !over_time; c0 += window) {
                 tbb::parallel_for(
                     tbb::blocked_range<uint64_t>(c0, std::min(chunks, c0 + window), 1),
                     [&](const tbb::blocked_range<uint64_t> &r) {
                         for (uint64_t c = r.begin(); c != r.end(); ++c) render_chunk(c);
                     },
                     tbb::simple_partitioner());
+                auto now = std::chrono::steady_clock::now();
+                over_time =
+                    budget > 0 && c0 + window < chunks &&
+                    std::chrono::duration<double>((now - start) + (now - window_start)).count() >
+                        budget;
+                window_start = now;
+            }
         });
         // A stop between windows leaves the later chunks unrendered.
         if (traced.load() < total && stop()) cancelled = true;
@@ -136,6 +148,8 @@ public:
         stats.samples = paths;
         stats.invalid_samples = invalid;
         stats.cancelled = cancelled;
+        if (cancelled) stats.stopped_by = StopReason::Interrupted;
+        if (over_time) stats.stopped_by = StopReason::Time;
         stats.seconds =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         return stats;

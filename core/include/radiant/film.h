@@ -50,6 +50,12 @@ public:
     void set_pixel(int x, int y, const std::array<double, 3> &value,
                    const std::array<double, 3> &m2 = {});
 
+    /// The block's sums, opaque to plugins: what a render's state saves and restores.
+    const std::vector<double> &sums() const { return m_data; }
+    /// Restores sums taken from `sums()` of a block of the same size and channels; false
+    /// (and the block unchanged) when their size differs.
+    bool set_sums(const std::vector<double> &sums);
+
 private:
     friend class Film;
     /// Where the channel sums of film pixel (x, y) start in `m_data`, in the layout the
@@ -81,6 +87,8 @@ public:
     /// Allocates the accumulation buffer; `moments` adds second-moment channels, `aovs` names
     /// extra channels (arbitrary output values, such as the `aov` integrator's depth).
     void prepare(bool moments, const std::vector<std::string> &aovs = {});
+    /// Clears the sums, keeping the channels that `prepare` chose.
+    void clear();
     bool has_moments() const { return m_moments; }
     /// A block covering pixels [ox, ox+w) x [oy, oy+h) plus the filter border.
     std::unique_ptr<ImageBlock> create_block(int ox, int oy, int w, int h) const;

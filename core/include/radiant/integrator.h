@@ -22,13 +22,73 @@ class Sampler;
 /// Which part of light transport an integrator solves; generic tests pick checks by it.
 enum class Transport { Full, DirectOnly, Whitted, DiffuseOnly };
 
+/// The sample ranges a render takes in turn: every pixel gets the samples [begin, end) of a
+/// pass before any pixel starts the next, so an interrupted or budgeted render stops with the
+/// same number of samples in every pixel.
+struct PassSchedule {
+    /// 0: doubling passes (1, 2, 4, ... spp) up to `max_pass_samples`; N: passes of N spp.
+    uint32_t fixed_spp = 0;
+    /// The largest doubling pass, in samples over the whole image (rounded down to a power of
+    /// two spp, at least 1 spp): about 6 s on two cores of this project's machine.
+    uint64_t max_pass_samples = uint64_t(1) << 23;
+    /// The end of the pass that starts at sample `begin` of an image of `pixels` pixels, at
+    /// most `spp`. A function of `begin` only, so a resumed render continues the schedule.
+    uint32_t next_end(uint32_t begin, uint32_t spp, uint64_t pixels) const;
+};
+
+/// Which budget ended a render.
+enum class StopReason { Samples, Time, Error, Interrupted };
+/// "spp", "time", "error" or "interrupt", as the EXR metadata records it.
+const char *stop_reason_name(StopReason reason);
+
+/// What a sample-based render has accumulated: each tile's block sums (in tile order, as
+/// `ImageBlock::sums` gives them), each tile's sums for the error estimate (with a target
+/// error; empty otherwise) and the samples every pixel has. A checkpoint saves it; a render
+/// given one continues from it.
+struct RenderState {
+    uint32_t spp = 0;
+    std::vector<std::vector<double>> tiles, moments;
+};
+
+/// What the render loop reports after each pass.
+struct PassReport {
+    /// Passes completed in this call, and the samples every pixel has (resumed ones included).
+    uint32_t passes = 0, spp = 0;
+    /// Samples taken in this call, and its seconds by `RenderOptions::clock`.
+    uint64_t samples = 0;
+    double seconds = 0;
+    /// The estimated relMSE of the image (with `target_error`); NaN otherwise.
+    double error = 0;
+    /// The accumulated sums; the film already holds them merged.
+    const RenderState *state = nullptr;
+    /// The call after the render has ended (its return value is ignored), with the state of
+    /// the completed passes.
+    bool last = false;
+};
+
 struct RenderOptions {
     /// 0 uses every core.
     int threads = 0;
-    /// Set by SIGINT handling (or a test) to stop early; the samples taken so far are kept.
+    /// Set by SIGINT handling (or a test) to stop early. A sample-based render then keeps the
+    /// passes it completed; the others keep what they took.
     const std::atomic<bool> *cancel = nullptr;
-    /// Called with the fraction done, from one thread at a time.
+    /// Called with the fraction done (of the samples the spp cap asks for), from one thread at
+    /// a time, at least ten times a second while samples are taken.
     std::function<void(double)> progress;
+    PassSchedule passes;
+    /// Seconds after which no further pass starts (0: none; the integrator's `timeout`
+    /// parameter, when smaller, wins): the render stops after the last pass predicted to fit.
+    double time_budget = 0;
+    /// Stop after the pass at which the estimated relMSE of the image falls below this (0:
+    /// none); allocates per-pixel sums of the samples and their squares (112 bytes a pixel).
+    double target_error = 0;
+    /// Seconds from an arbitrary origin; the steady clock when empty (tests replace it).
+    std::function<double()> clock;
+    /// Called after each pass (checkpoints, previews), returning false to stop the render,
+    /// and once more when it has ended.
+    std::function<bool(const PassReport &)> after_pass;
+    /// Continue from this state (same scene, seed and film) instead of from no samples.
+    const RenderState *resume = nullptr;
 };
 
 struct RenderStats {
@@ -38,6 +98,10 @@ struct RenderStats {
     /// Samples whose radiance was NaN or infinite; they are not splatted.
     uint64_t invalid_samples = 0;
     bool cancelled = false;
+    StopReason stopped_by = StopReason::Samples;
+    /// Passes completed, and the last estimated relMSE (NaN when not estimated).
+    uint32_t passes = 0;
+    double error_estimate = 0;
 };
 
 class Integrator : public Object {
@@ -54,6 +118,13 @@ public:
     virtual void preprocess(const Scene &scene) {}
     /// Renders the scene's sensor into its film.
     virtual RenderStats render(const Scene &scene, const RenderOptions &opts) = 0;
+    /// Mitsuba's `timeout` (seconds, read for every integrator; 0: none): like
+    /// `RenderOptions::time_budget`.
+    float timeout() const { return m_timeout; }
+    void set_timeout(float seconds) { m_timeout = seconds; }
+    /// The time budget of a render with `opts`: the smaller of `opts.time_budget` and
+    /// `timeout()` where set, 0 for none.
+    double time_budget(const RenderOptions &opts) const;
 
     /// Whether `render` can keep second moments in the film itself, for integrators that do not
     /// render per camera sample (a light tracer): `moment` then wraps them by asking for it
@@ -63,11 +134,14 @@ public:
 
 protected:
     bool m_record_moments = false;
+    float m_timeout = 0;
 };
 
 class SamplingIntegrator : public Integrator {
 public:
-    /// Tiles over TBB; each pixel sample calls `Li`. Tiles merge into the film in tile order.
+    /// Passes of (sample range) x (tile) over TBB; each pixel sample calls `Li`. Each tile's
+    /// sums grow in sample order and merge into the film in tile order, so the image depends
+    /// on neither the thread count nor, with a box filter, the pass schedule.
     RenderStats render(const Scene &scene, const RenderOptions &opts) override;
     /// Radiance arriving along `ray`.
     virtual Color Li(const Scene &scene, Sampler &sampler, const Ray &ray) const = 0;

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <map>
 #include <string>
+#include <vector>
 
 namespace radiant {
 
@@ -20,8 +21,10 @@ struct ParserOptions {
     int64_t seed = -1;
 };
 
-/// Parses `file` and creates every object it declares. Errors carry file:line:col.
-SceneObjects load_scene_file(const std::filesystem::path &file, const ParserOptions &opts = {});
+/// Parses `file` and creates every object it declares. Errors carry file:line:col. `inputs`,
+/// when given, receives `file` and every file the scene names (includes, meshes, textures).
+SceneObjects load_scene_file(const std::filesystem::path &file, const ParserOptions &opts = {},
+                             std::vector<std::filesystem::path> *inputs = nullptr);
 /// The same for a scene given as a string; `name` is used in error messages and relative
 /// file names resolve against `base_dir` (default: the current folder).
 SceneObjects load_scene_string(const std::string &xml, const ParserOptions &opts = {},
