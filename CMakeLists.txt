@@ -81,6 +81,8 @@ endif()
 # Fuzz targets and their regression replays (see docs/robustness.md).
 add_subdirectory(fuzz)
 
+add_subdirectory(python)
+
 # Links radiant-warnings into every compiled target of `dir` and its subfolders.
 function(radiant_apply_warnings dir)
   get_property(targets DIRECTORY ${dir} PROPERTY BUILDSYSTEM_TARGETS)

@@ -1,5 +1,6 @@
 add_library(radiant-core SHARED
   src/compare.cpp
+  src/converge.cpp
   src/discrete.cpp
   src/emitter.cpp
   src/error.cpp

@@ -1,11 +1,10 @@
 #include "converge.h"
-#include "radiant/compare.h"
+#include "radiant/converge.h"
 #include "radiant/logging.h"
 #include "radiant/scene.h"
 
 #include <fmt/ranges.h>
 
-#include <chrono>
 #include <cstdlib>
 #include <fstream>
 
@@ -41,32 +40,15 @@ int converge(const ConvergeArgs &args) {
         opts.integrator = integrators[k];
         Scene scene(load_scene_file(args.scene, opts));
         std::string name = scene.integrator().plugin_name();
-        double total = 0;
-        for (uint32_t spp = 1, step = 0; total < args.budget && spp <= args.max_spp;
-             spp *= 2, ++step) {
-            Sampler &sampler = scene.sensor().sampler();
-            sampler.set_sample_count(spp);
-            sampler.set_seed(1000 * k + step + 1);
-            RenderOptions ro;
-            ro.threads = args.threads;
-            // A preprocess (photon maps, radiosity) depends on the seed and is part of the cost.
-            auto start = std::chrono::steady_clock::now();
-            scene.integrator().preprocess(scene);
-            RenderStats stats = scene.integrator().render(scene, ro);
-            stats.seconds =
-                std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-            Image img = scene.sensor().film().develop();
-            if (img.width != ref.mean.width || img.height != ref.mean.height)
-                throw Error(fmt::format("the render is {}x{} but the reference {}x{}", img.width,
-                                        img.height, ref.mean.width, ref.mean.height));
-            double err = relmse_corrected(img, ref);
-            out << fmt::format("radiant,{},{},{:.4f},{:.6g}\n", name, spp, stats.seconds, err);
-            std::printf("radiant %-10s %6u spp %8.3f s  relMSE %.4g\n", name.c_str(), spp,
-                        stats.seconds, err);
+        RenderOptions ro;
+        ro.threads = args.threads;
+        converge_series(scene, ref, k, args.budget, args.max_spp, ro, [&](const ConvergePoint &p) {
+            out << fmt::format("radiant,{},{},{:.4f},{:.6g}\n", name, p.spp, p.seconds, p.relmse);
+            std::printf("radiant %-10s %6u spp %8.3f s  relMSE %.4g\n", name.c_str(), p.spp,
+                        p.seconds, p.relmse);
             std::fflush(stdout);
-            total += stats.seconds;
-            if (k == 0) spps.push_back(spp);
-        }
+            if (k == 0) spps.push_back(p.spp);
+        });
     }
     out.close();
     std::vector<std::string> csvs = {csv.string()};

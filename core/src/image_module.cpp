@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <dlfcn.h>
 
 namespace fs = std::filesystem;
 
@@ -28,6 +29,13 @@ OCIO::ConstConfigRcPtr ocio_config() {
             std::error_code ec;
             fs::path exe = fs::read_symlink("/proc/self/exe", ec);
             file = exe.parent_path().parent_path() / "share/radiant/ocio/config.ocio";
+            // A host that is not the program (the Python module) has the config installed
+            // beside this library instead: <lib>/../share/radiant/ocio.
+            Dl_info info{};
+            if (!fs::exists(file) && dladdr(reinterpret_cast<void *>(&ocio_config), &info) &&
+                info.dli_fname)
+                file = fs::path(info.dli_fname).parent_path().parent_path() /
+                       "share/radiant/ocio/config.ocio";
         }
         try {
             return OCIO::Config::CreateFromFile(file.c_str());

@@ -40,6 +40,15 @@ void PluginRegistry::set_search_path(const std::vector<fs::path> &extra) {
     std::error_code ec;
     fs::path exe = fs::read_symlink("/proc/self/exe", ec);
     if (!ec) m_path.push_back(exe.parent_path().parent_path() / "lib" / "radiant" / "plugins");
+    // Beside the core library too: a host that is not the program (the Python module, whose
+    // executable is the interpreter) finds the plugins installed with the core.
+    Dl_info info{};
+    if (dladdr(reinterpret_cast<void *>(&PluginRegistry::instance), &info) && info.dli_fname) {
+        fs::path beside_core =
+            fs::weakly_canonical(fs::path(info.dli_fname).parent_path() / "radiant" / "plugins");
+        if (std::find(m_path.begin(), m_path.end(), beside_core) == m_path.end())
+            m_path.push_back(beside_core);
+    }
 }
 
 static size_t edit_distance(const std::string &a, const std::string &b) {

@@ -73,10 +73,26 @@ const Property &Properties::require(const std::string &name, PropertyType t) con
     }
 RADIANT_GETTER(bool, get_bool, PropertyType::Bool, bool)
 RADIANT_GETTER(std::string, get_string, PropertyType::String, std::string)
-RADIANT_GETTER(Point3f, get_point, PropertyType::Point, Vector3f)
-RADIANT_GETTER(Vector3f, get_vector, PropertyType::Vector, Vector3f)
 RADIANT_GETTER(Transform, get_transform, PropertyType::Transform, Transform)
 #undef RADIANT_GETTER
+
+// A <point> and a <vector> are one type to Mitsuba 3 (an array of three), and a `load_dict`
+// scene gives a plain list for either: each getter takes both.
+Point3f Properties::get_point(const std::string &name, std::optional<Point3f> def) const {
+    if (!has(name) && def) return *def;
+    const Property *p = find(name);
+    PropertyType t =
+        p && p->type == PropertyType::Vector ? PropertyType::Vector : PropertyType::Point;
+    return Point3f(std::get<Vector3f>(require(name, t).value));
+}
+
+Vector3f Properties::get_vector(const std::string &name, std::optional<Vector3f> def) const {
+    if (!has(name) && def) return *def;
+    const Property *p = find(name);
+    PropertyType t =
+        p && p->type == PropertyType::Point ? PropertyType::Point : PropertyType::Vector;
+    return std::get<Vector3f>(require(name, t).value);
+}
 
 int64_t Properties::get_int64(const std::string &name) const {
     return std::get<int64_t>(require(name, PropertyType::Integer).value);
