@@ -36,6 +36,7 @@ cmake --build build
 # The wheel packages build/ as it is (not isolated, so the CMake cache is kept; nothing is
 # compiled again); the tests install it with pytest and NumPy from build/wheelhouse alone.
 rm -f build/wheelhouse/radiant-*.whl
-"$venv/bin/pip" wheel -q . --no-build-isolation --no-deps -w build/wheelhouse -C build-dir=build
+"$venv/bin/pip" wheel -q . --no-build-isolation --no-deps -w build/wheelhouse -C build-dir=build \
+  -C cmake.define.RADIANT_TESTS=ON -C cmake.define.RADIANT_BENCHMARKS=ON
 ls build/wheelhouse/pytest-*.whl build/wheelhouse/numpy-*.whl >/dev/null 2>&1 ||
   "$venv/bin/pip" download -q -d build/wheelhouse pytest numpy
