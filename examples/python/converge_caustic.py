@@ -22,7 +22,7 @@ ROOT = pathlib.Path(__file__).resolve().parents[2]
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--budget", type=float, default=20, help="seconds per integrator")
+    ap.add_argument("--budget", type=float, default=12, help="seconds per integrator")
     ap.add_argument("-o", "--output", default="converge-caustic.png")
     args = ap.parse_args()
 
