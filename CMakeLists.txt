@@ -81,7 +81,12 @@ endif()
 # Fuzz targets and their regression replays (see docs/robustness.md).
 add_subdirectory(fuzz)
 
-add_subdirectory(python)
+# The Python module; the sanitizer presets leave it out (an ASan module cannot load into a
+# Python without ASan).
+option(RADIANT_PYTHON "Build the Python module (needs Python's headers and pybind11)" ON)
+if(RADIANT_PYTHON)
+  add_subdirectory(python)
+endif()
 
 # Links radiant-warnings into every compiled target of `dir` and its subfolders.
 function(radiant_apply_warnings dir)

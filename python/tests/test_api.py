@@ -167,3 +167,24 @@ def test_plugins():
     assert names["path"].kind == "integrator" and names["diffuse"].kind == "bsdf"
     assert names["sphere"].kind == "shape" and all(p.description for p in ps)
     assert len(ps) == len(names) > 40
+
+
+def test_compare_sample_counts(source):
+    """Explicit sample counts replace the metadata's: a mean without a variance of its own is
+    judged with the reference's noise at the render's count."""
+    ref, var = (str(source / "scenes/refs" / f) for f in ("caustic.exr", "caustic-var.exr"))
+    img = np.asarray(radiant.read(ref))
+    r = radiant.compare(img, ref, ref_var=var, test_spp=64, ref_spp=1024)
+    assert r.test_noise == "from_reference" and r.passed
+    assert radiant.compare(img, ref, ref_var=var).test_noise == "ignored"
+
+
+def test_converge_progress_and_stop(source):
+    ref, var = (str(source / "scenes/refs" / f) for f in ("caustic.exr", "caustic-var.exr"))
+    seen = []
+    res = radiant.converge(str(source / "scenes/validation/caustic.xml"), ref, var,
+                           budget=0.2, max_spp=4, progress=seen.append)
+    assert seen and all(0 <= f <= 1 for f in seen) and len(res["path"].spp) >= 1
+    res = radiant.converge(str(source / "scenes/validation/caustic.xml"), ref, var,
+                           integrators=["path", "direct"], budget=5, progress=lambda f: False)
+    assert sum(len(s.spp) for s in res.values()) < 10

@@ -114,3 +114,13 @@ def test_dict_errors_name_the_entry():
 def test_dict_misuse(scene, error, match):
     with pytest.raises(error, match=match):
         radiant.load_dict(scene)
+
+
+def test_base_dir_resolves_file_names(source, tmp_path, monkeypatch):
+    checker = {"type": "diffuse", "reflectance": {"type": "bitmap",
+                                                  "filename": "textures/checker.png"}}
+    s = radiant.load_dict(_tiny(mat=checker), base_dir=source / "scenes")
+    assert np.asarray(radiant.render(s)).mean() > 0
+    monkeypatch.chdir(tmp_path)
+    with pytest.raises(radiant.SceneError, match=r"dict\['mat'\]\['reflectance'\].*checker.png"):
+        radiant.load_dict(_tiny(mat=checker))
