@@ -170,6 +170,24 @@ TEST(Properties, IntegersAreRangeCheckedAgainstTheTypeRead) {
     EXPECT_EQ(props.get_int<uint16_t>("absent", 7), 7);
 }
 
+TEST(Properties, PointsAndVectorsAreOneArrayType) {
+    // As in Mitsuba 3, where <point> and <vector> are both an array of three (and load_dict
+    // gives a plain list for either).
+    Properties props("test", {"test.xml", 1, 1});
+    props.set({"p", PropertyType::Point, Vector3f(1, 2, 3), {"test.xml", 2, 3}});
+    props.set({"v", PropertyType::Vector, Vector3f(4, 5, 6), {"test.xml", 3, 3}});
+    props.set({"c", PropertyType::Color, Color(1.f), {"test.xml", 4, 3}});
+    EXPECT_EQ(props.get_vector("p").z, 3.f);
+    EXPECT_EQ(props.get_point("v").x, 4.f);
+    try {
+        props.get_point("c");
+        ADD_FAILURE() << "a colour read as a point";
+    } catch (const Error &e) {
+        EXPECT_NE(std::string(e.what()).find("has type rgb, expected point"), std::string::npos)
+            << e.what();
+    }
+}
+
 TEST(Parser, DefaultsSubstitutionAndOverrides) {
     std::string xml = R"(<scene version="3.0.0">
     <default name="res" value="12"/>
