@@ -173,6 +173,8 @@ std::shared_ptr<Image> render(PyScene &ps, uint32_t spp, uint64_t seed, int thre
             scene->integrator().preprocess(*scene);
             stats = scene->integrator().render(*scene, opts);
             *img = scene->sensor().film().develop();
+            // Integrators that do not report progress still end at 1.
+            if (!cancel) fraction = 1;
         },
         progress);
     img->metadata["radiant:version"] = RADIANT_VERSION;

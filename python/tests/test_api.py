@@ -65,6 +65,10 @@ def test_progress_and_stop(small):
     seen = []
     radiant.render(small, progress=seen.append)
     assert seen and seen[-1] == 1.0 and seen == sorted(seen)
+    for integrator in ("ptracer", "sppm"):
+        seen = []
+        radiant.render(small, spp=1, integrator=integrator, progress=seen.append)
+        assert seen and seen[-1] == 1.0, integrator
     img = radiant.render(small, spp=64, progress=lambda f: False)
     assert img.metadata["radiant:interrupted"] == "true"
     assert np.asarray(img).shape == (32, 32, 3)
