@@ -1,6 +1,7 @@
 add_library(radiant-core SHARED
   src/checkpoint.cpp
   src/compare.cpp
+  src/converge.cpp
   src/discrete.cpp
   src/emitter.cpp
   src/error.cpp
