@@ -15,6 +15,7 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <cmath>
 #include <chrono>
 #include <condition_variable>
 #include <fstream>
@@ -144,11 +145,6 @@ bool run_interruptible(const Work &work, const py::object &progress) {
 std::shared_ptr<Image> render(PyScene &ps, uint32_t spp, uint64_t seed, int threads,
                               const std::string &integrator, std::optional<double> time,
                               std::optional<double> target_error, const py::object &progress) {
-    // The progressive loop's budgets: each becomes one RenderOptions field once the core has it.
-    if (time || target_error)
-        throw py::value_error(fmt::format("render: {} budgets are not supported yet (the core's "
-                                          "render loop has no time or error budget)",
-                                          time ? "time" : "target_error"));
     std::unique_lock lock(ps.busy, std::defer_lock);
     {
         py::gil_scoped_release release;
@@ -170,6 +166,8 @@ std::shared_ptr<Image> render(PyScene &ps, uint32_t spp, uint64_t seed, int thre
             opts.threads = threads;
             opts.cancel = &cancel;
             opts.progress = [&](double f) { fraction = f; };
+            opts.time_budget = time.value_or(0);
+            opts.target_error = target_error.value_or(0);
             scene->integrator().preprocess(*scene);
             stats = scene->integrator().render(*scene, opts);
             *img = scene->sensor().film().develop();
@@ -184,6 +182,9 @@ std::shared_ptr<Image> render(PyScene &ps, uint32_t spp, uint64_t seed, int thre
     img->metadata["radiant:seconds"] = fmt::format("{:.3f}", stats.seconds);
     img->metadata["radiant:invalid_samples"] = std::to_string(stats.invalid_samples);
     img->metadata["radiant:interrupted"] = stopped || stats.cancelled ? "true" : "false";
+    img->metadata["radiant:stopped_by"] = stop_reason_name(stats.stopped_by);
+    if (std::isfinite(stats.error_estimate))
+        img->metadata["radiant:error_estimate"] = fmt::format("{:.6g}", stats.error_estimate);
     return img;
 }
 

@@ -81,11 +81,18 @@ def test_progress_exception_propagates(small):
         radiant.render(small, progress=boom)
 
 
-def test_budgets_not_supported_yet(small):
-    with pytest.raises(ValueError, match="not supported yet"):
-        radiant.render(small, time=1.0)
-    with pytest.raises(ValueError, match="not supported yet"):
-        radiant.render(small, target_error=0.01)
+def test_budgets(small):
+    # The budgets of the progressive loop: time stops before a pass that would end late,
+    # target_error after the pass whose estimated relMSE is below it; spp stays the cap.
+    timed = radiant.render(small, spp=1 << 20, time=0.5)
+    assert timed.metadata["radiant:stopped_by"] == "time"
+    assert int(timed.metadata["radiant:spp"]) < 1 << 20
+    err = radiant.render(small, spp=1 << 20, target_error=0.05)
+    assert err.metadata["radiant:stopped_by"] == "error"
+    assert float(err.metadata["radiant:error_estimate"]) <= 0.05
+    capped = radiant.render(small, spp=8, target_error=1e-9)
+    assert capped.metadata["radiant:stopped_by"] == "spp"
+    assert capped.metadata["radiant:spp"] == "8"
 
 
 def test_repr_png(small):
