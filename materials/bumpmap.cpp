@@ -19,15 +19,18 @@ protected:
     /// Mitsuba's construction: the tangents get the height's uv gradient as their normal
     /// component (the derivative of the base normal is neglected, so constant offsets of the
     /// height change nothing), the new normal is their cross product turned towards the
-    /// geometric normal, and the first axis follows dp/du.
-    Frame frame(const SurfaceInteraction &si) const override {
+    /// geometric normal. Mitsuba 3.9.1 orthogonalises the world-space dp/du's components
+    /// against the new normal's shading-frame ones (measured: a frame turned 45 degrees about
+    /// the normal turns the lobe of an anisotropic nested BSDF 90 degrees); the tangent below
+    /// is that vector, so that anisotropic nested BSDFs match.
+    Perturbation perturbation(const SurfaceInteraction &si) const override {
         Vector2f grad = m_height->eval_1_grad(si) * m_scale;
         Vector3f n = si.sh_frame.n;
         Vector3f dp_du = si.dp_du + n * (grad.x - dot(n, si.dp_du));
         Vector3f dp_dv = si.dp_dv + n * (grad.y - dot(n, si.dp_dv));
         Vector3f bumped = cross(dp_du, dp_dv);
         if (dot(si.n, bumped) < 0) bumped = -bumped;
-        return frame_around(si, bumped);
+        return {si.to_local(bumped), si.to_world(si.dp_du)};
     }
 
 private:

@@ -15,11 +15,16 @@ public:
 protected:
     /// The texel encodes the normal as (n + 1) / 2 per channel; the texture should be read raw
     /// (bitmap `raw` = true), as Mitsuba's documentation says. Unlike `bumpmap`, Mitsuba does not
-    /// turn the result towards the geometric normal.
-    Frame frame(const SurfaceInteraction &si) const override {
+    /// turn the result towards the geometric normal. Its first axis follows the unperturbed
+    /// shading tangent (Mitsuba 3.9.1, measured: dp/du changes nothing once the frame is given).
+    Perturbation perturbation(const SurfaceInteraction &si) const override {
         Color c = m_normalmap->eval(si);
-        Vector3f n(2 * c.r - 1, 2 * c.g - 1, 2 * c.b - 1);
-        return frame_around(si, si.to_world(n));
+#ifdef RADIANT_TEST_FLIP_GREEN
+        // Built only into the test plugin `normalmap_flipgreen`: the green channel read as the
+        // other tangent-space convention (y down), a deliberate error for the reference tests.
+        c.g = 1 - c.g;
+#endif
+        return {Vector3f(2 * c.r - 1, 2 * c.g - 1, 2 * c.b - 1), si.sh_frame.s};
     }
 
 private:

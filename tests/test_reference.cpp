@@ -1,9 +1,9 @@
 // Reference tests: every scene of scenes/validation/list.txt rendered by the path tracer (by
 // volpath for the !volpath scenes, which hold participating media, and by the integrator the
 // scene names for the !own-integrator ones) passes `compare` against its Mitsuba 3
-// reference, and the same comparison rejects three
-// small, deliberate errors (asserted here, not through WILL_FAIL). Scenes flagged !whitted,
-// where Whitted's light transport equals the full one, are also rendered by `whitted`.
+// reference, and the same comparison rejects three small, deliberate errors (asserted here,
+// not through WILL_FAIL) and those its !reject= flags name. Scenes flagged !whitted, where
+// Whitted's light transport equals the full one, are also rendered by `whitted`.
 // Scenes marked !radiant-ref use models Mitsuba 3 lacks; their reference is radiant's own
 // at many more samples, another seed and another estimator (tools/make_radiant_refs.sh), a
 // self-consistency check. The scenes with a Mitsuba reference are also judged by Mitsuba's own
@@ -143,6 +143,25 @@ TEST_P(Reference, RejectsNextEventEstimationWithoutMis) {
     CompareResult r =
         compare(render(s, {}, test::integrator_tag(s), broken), reference(s), suite_options());
     EXPECT_FALSE(r.passed()) << s.name << ": " << r.summary();
+}
+
+// !reject=PLUGIN:BROKEN: the scene's first PLUGIN is replaced by the test build BROKEN, a
+// deliberate error that fits what the scene checks (a mesh's tangent turned by 90 degrees, a
+// normal map's green channel flipped), and the comparison must reject it.
+TEST_P(Reference, RejectsItsDeliberateErrors) {
+    const RefScene &s = GetParam();
+    std::vector<std::pair<std::string, std::string>> swaps;
+    for (const std::string &f : s.flags)
+        if (f.rfind("reject=", 0) == 0 && f.find(':') != std::string::npos)
+            swaps.emplace_back(f.substr(7, f.find(':') - 7), f.substr(f.find(':') + 1));
+    if (swaps.empty()) GTEST_SKIP() << "no !reject= in list.txt";
+    PluginRegistry::instance().set_search_path({RADIANT_TEST_PLUGINS "/broken"});
+    for (const auto &[plugin, broken] : swaps) {
+        CompareResult r =
+            compare(render(s, {}, "type=\"" + plugin + "\"", "type=\"" + broken + "\""),
+                    reference(s), suite_options());
+        EXPECT_FALSE(r.passed()) << s.name << " with " << broken << ": " << r.summary();
+    }
 }
 
 /// Lines of a file under tests/data/mitsuba-criterion/ as name -> rest, '#' lines skipped.

@@ -89,8 +89,8 @@ TEST(Checkerboard, PatternDefaultsAndMean) {
                  {1.25f, 0.25f, 0.9f}};
     for (const Case &c : cases) {
         EXPECT_EQ(t->eval(at_uv(c.u, c.v)), Color(c.expect)) << c.u << " " << c.v;
-        // One pattern for colours and floats (Mitsuba 3.6's eval_1 swaps the two colours).
-        EXPECT_NEAR(t->eval_1(at_uv(c.u, c.v)), c.expect, 1e-6);
+        // Read as a float, the colours swap places, as in Mitsuba 3.9.1 (measured).
+        EXPECT_NEAR(t->eval_1(at_uv(c.u, c.v)), c.expect == 0.9f ? 0.1f : 0.9f, 1e-6);
         EXPECT_EQ(t->eval_1_grad(at_uv(c.u, c.v)).x, 0.f);
     }
     EXPECT_NEAR(t->mean().g, 0.5f, 1e-7);

@@ -75,12 +75,13 @@ void Mesh::set_geometry(TriangleMesh mesh, const Transform &to_world, bool flip_
 
 namespace {
 
-/// dp/du and dp/dv of a triangle from its edges and their uv differences; a frame about `n`
-/// where the uvs are degenerate (collinear or repeated).
+/// dp/du and dp/dv of a triangle from its edges and their uv differences. Where the uvs occupy
+/// no area (det = 0), Mitsuba 3.9.1 keeps its coordinate_system of the unflipped face normal
+/// `n` (measured), which is Frame(n)'s branchless basis.
 void tangents_from_uv(Vector3f e1, Vector3f e2, Point2f d1, Point2f d2, Normal3f n, Vector3f &dp_du,
                       Vector3f &dp_dv) {
     float det = d1.x * d2.y - d1.y * d2.x;
-    if (std::abs(det) > 1e-12f && std::isfinite(det)) {
+    if (det != 0 && std::isfinite(det)) {
         float inv = 1 / det;
         dp_du = (e1 * d2.y - e2 * d1.y) * inv;
         dp_dv = (e2 * d1.x - e1 * d2.x) * inv;
@@ -105,25 +106,24 @@ SurfaceInteraction Mesh::compute_surface_interaction(const Ray &ray, float t, ui
     // coordinate for all axes: still relative, hence scale-invariant.
     si.p = p0 * b0 + p1 * b1 + p2 * b2;
     si.p_error = Vector3f(max_component(max(abs(p0), max(abs(p1), abs(p2)))) * gamma_bound(7));
-    Normal3f n = normalize(cross(p1 - p0, p2 - p0));
-    if (m_flip) n = -n;
-    si.n = n;
-    Normal3f ns = n;
+    const Vector3f e1 = p1 - p0, e2 = p2 - p0;
+    const Normal3f n = normalize(cross(e1, e2));
+    si.n = m_flip ? -n : n;
+    Normal3f ns = si.n;
     if (!m_normals.empty()) {
         Normal3f interp = m_normals[idx[0]] * b0 + m_normals[idx[1]] * b1 + m_normals[idx[2]] * b2;
         float len = norm(interp);
-        if (len > 0) ns = interp / len;
-        if (m_flip) ns = -ns;
+        if (len > 0) ns = m_flip ? -interp / len : interp / len;
     }
     if (!m_uvs.empty()) {
         Point2f t0 = m_uvs[idx[0]], t1 = m_uvs[idx[1]], t2 = m_uvs[idx[2]];
         si.uv = t0 * b0 + t1 * b1 + t2 * b2;
-        tangents_from_uv(p1 - p0, p2 - p0, t1 - t0, t2 - t0, n, si.dp_du, si.dp_dv);
+        tangents_from_uv(e1, e2, t1 - t0, t2 - t0, n, si.dp_du, si.dp_dv);
     } else {
-        // Mitsuba's choice without uvs: uv are the barycentrics, tangents any frame about n.
+        // Mitsuba 3.9.1 without uvs: the barycentric parametrisation, uv = (b1, b2), so the
+        // tangents are the edges (measured; anisotropic BSDFs and normal maps follow them).
         si.uv = {b1, b2};
-        Frame f(n);
-        si.dp_du = f.s, si.dp_dv = f.t;
+        si.dp_du = e1, si.dp_dv = e2;
     }
     si.sh_frame = Frame::from_tangent(ns, si.dp_du);
     si.prim_index = prim;

@@ -32,17 +32,19 @@ float bump_shadowing(float cos_o, float cos_d) {
 } // namespace
 
 SurfaceInteraction PerturbedFrameBSDF::perturbed(const SurfaceInteraction &si) const {
+    auto [n, tangent] = perturbation(si);
+    // A normal on the other side of wi than the shading normal is mirrored about the latter
+    // (its tangential part negated), as Mitsuba 3.9 does (Schüssler et al. 2017: shading
+    // normals face the incident direction); measured on 98 such directions, where its conductor
+    // reflects about that normal. wi below the shading normal (a mesh's vertex normals) counts.
+    if (si.wi.z * dot(si.wi, n) <= 0) n = Vector3f(-n.x, -n.y, n.z);
     SurfaceInteraction p = si;
-    p.sh_frame = frame(si);
-    Vector3f wi = si.to_world(si.wi);
-    if (!(dot(p.sh_frame.n, wi) > 0)) {
-        // Seen from below the perturbed normal, the normal is mirrored about the unperturbed
-        // one (its tangential part negated), as Mitsuba 3.9 does: measured on 98 such
-        // directions, where its conductor reflects about that normal.
-        Vector3f n = si.to_local(p.sh_frame.n);
-        p.sh_frame = frame_around(si, si.to_world(Vector3f(-n.x, -n.y, n.z)));
-    }
-    p.wi = p.to_local(wi);
+    float len = norm(n);
+    // Where the normal is not a usable direction (zero or NaN, e.g. a degenerate normal map
+    // texel or tangents that vanish at a sphere's pole), the unperturbed frame stays.
+    if (len > 0 && std::isfinite(len))
+        p.sh_frame = Frame::from_tangent(si.to_world(n / len), tangent);
+    p.wi = p.to_local(si.to_world(si.wi));
     return p;
 }
 
@@ -77,12 +79,6 @@ float PerturbedFrameBSDF::pdf(const BSDFContext &ctx, const SurfaceInteraction &
     Vector3f pwo = p.to_local(si.to_world(wo));
     if (!(wo.z * pwo.z > 0)) return 0;
     return m_nested->pdf(ctx, p, pwo);
-}
-
-Frame frame_around(const SurfaceInteraction &si, Vector3f n) {
-    float len = norm(n);
-    if (!(len > 0) || !std::isfinite(len)) return si.sh_frame;
-    return Frame::from_tangent(n / len, si.dp_du);
 }
 
 } // namespace radiant

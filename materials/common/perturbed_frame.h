@@ -17,10 +17,17 @@ public:
     float pdf(const BSDFContext &ctx, const SurfaceInteraction &si, Vector3f wo) const override;
 
 protected:
+    /// The perturbed normal, in `si`'s shading frame and not necessarily of unit length, and
+    /// the world-space direction that the perturbed frame's first axis follows.
+    struct Perturbation {
+        Vector3f n_local;
+        Vector3f tangent;
+    };
+
     /// Takes the one nested BSDF (an error unless there is exactly one) and copies its flags.
     explicit PerturbedFrameBSDF(const Properties &props);
-    /// The perturbed shading frame at `si`, in world space.
-    virtual Frame frame(const SurfaceInteraction &si) const = 0;
+    /// The perturbation at `si`.
+    virtual Perturbation perturbation(const SurfaceInteraction &si) const = 0;
 
 private:
     /// A copy of `si` with the perturbed frame and wi expressed in it.
@@ -28,10 +35,5 @@ private:
 
     std::shared_ptr<BSDF> m_nested;
 };
-
-/// The frame around the world-space normal `n` whose first axis follows `si.dp_du`; `si`'s own
-/// shading frame where `n` is not a usable direction (zero or NaN, e.g. a degenerate normal
-/// map texel or tangents that vanish at a sphere's pole).
-Frame frame_around(const SurfaceInteraction &si, Vector3f n);
 
 } // namespace radiant

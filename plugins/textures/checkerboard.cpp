@@ -21,13 +21,14 @@ public:
 
     Color eval(const SurfaceInteraction &si) const override { return pick(si).eval(si); }
 
-    /// Mitsuba 3.6's eval_1 swaps the two colours relative to its eval; radiant keeps one
-    /// pattern for both (see docs/scene-format.md).
-    float eval_1(const SurfaceInteraction &si) const override { return pick(si).eval_1(si); }
+    /// The pattern read as a float (a roughness, a weight) has the two colours swapped: Mitsuba
+    /// 3.9.1's eval_1 does so (measured: color1 where eval gives color0), and scenes that texture
+    /// a float with a checkerboard render as there only with the same choice.
+    float eval_1(const SurfaceInteraction &si) const override { return pick(si, true).eval_1(si); }
 
     /// The pattern is piecewise constant: only the nested textures vary.
     Vector2f eval_1_grad(const SurfaceInteraction &si) const override {
-        return pick(si).eval_1_grad(si);
+        return pick(si, true).eval_1_grad(si);
     }
 
     Color mean() const override { return (m_color0->mean() + m_color1->mean()) * 0.5f; }
@@ -39,11 +40,12 @@ public:
     }
 
 private:
-    const Texture &pick(const SurfaceInteraction &si) const {
+    /// The texture of the square `si` lies in; `swapped` exchanges the two.
+    const Texture &pick(const SurfaceInteraction &si, bool swapped = false) const {
         float u = m_to_uv[0][0] * si.uv.x + m_to_uv[0][1] * si.uv.y + m_to_uv[0][2];
         float v = m_to_uv[1][0] * si.uv.x + m_to_uv[1][1] * si.uv.y + m_to_uv[1][2];
         bool hu = u - std::floor(u) > 0.5f, hv = v - std::floor(v) > 0.5f;
-        return hu == hv ? *m_color0 : *m_color1;
+        return (hu == hv) != swapped ? *m_color0 : *m_color1;
     }
 
     std::shared_ptr<Texture> m_color0, m_color1;

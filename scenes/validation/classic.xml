@@ -66,7 +66,7 @@
     <shape type="sphere"><point name="center" value="1.6, 0.65, 0"/><float name="radius" value="0.65"/>
         <bsdf type="roughdiffuse">
             <texture type="checkerboard" name="alpha">
-                <float name="color0" value="0"/><float name="color1" value="1"/>
+                <float name="color0" value="1"/><float name="color1" value="0"/>
                 <transform name="to_uv"><scale x="6" y="3"/></transform>
             </texture>
             <rgb name="reflectance" value="0.3, 0.6, 0.4"/>
