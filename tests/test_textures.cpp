@@ -1,7 +1,9 @@
-// Procedural and mesh textures: the checkerboard's pattern, to_uv and mean, and mesh_attribute
-// on PLY files with vertex and face properties (interpolation, fans, missing attributes). The
-// expected numbers were checked against Mitsuba 3.6.4 scalar_rgb on the same inputs.
+// Procedural and mesh textures: the checkerboard's pattern, to_uv and mean, bitmap's to_uv,
+// rawconstant, and mesh_attribute on PLY files with vertex and face properties (interpolation,
+// fans, missing attributes). The expected numbers were checked against Mitsuba 3.6.4 (3.9.1
+// where a test says so) scalar_rgb on the same inputs.
 #include "common.h"
+#include "radiant/image_io.h"
 #include "radiant/mesh.h"
 #include "radiant/plugin_registry.h"
 #include "radiant/scene.h"
@@ -215,4 +217,51 @@ TEST(MeshAttribute, MissingAttributesAndBadNamesAreErrors) {
     } catch (const Error &e) {
         EXPECT_NE(std::string(e.what()).find("no mesh attributes"), std::string::npos) << e.what();
     }
+}
+
+TEST(Bitmap, ToUvAndItsGradientAsInMitsuba) {
+    // A 4x4 grey image read raw; values and gradients from Mitsuba 3.9.1 scalar_rgb at uv
+    // (0.3, 0.4), whose bitmap takes the gradient back through to_uv by the chain rule.
+    const float texels[16] = {0.0f, 1.0f, 0.0f, 0.5f, 0.2f, 1.0f, 0.7f, 0.5f,
+                              0.0f, 0.3f, 0.0f, 0.9f, 0.1f, 1.0f, 0.4f, 0.5f};
+    Image img;
+    img.width = img.height = 4;
+    img.channels = {"R", "G", "B"};
+    for (float v : texels) img.data.insert(img.data.end(), {v, v, v});
+    const std::string file = std::string(RADIANT_TEST_OUTPUT) + "/to_uv_4x4.exr";
+    std::filesystem::create_directories(RADIANT_TEST_OUTPUT);
+    write_image(img, file);
+    auto with = [&](Transform tr) {
+        return texture("bitmap", {{"filename", PropertyType::String, file, {}},
+                                  {"raw", PropertyType::Bool, true, {}},
+                                  {"to_uv", PropertyType::Transform, tr, {}}});
+    };
+    struct Case {
+        Transform to_uv;
+        float value, du, dv;
+    } cases[] = {{Transform(), 0.705f, 3.f, -2.2f},
+                 {Transform::scale({2, 3, 1}), 0.289f, -6.32f, 7.56f},
+                 {Transform::translate({0.1f, 0.2f, 0}) * Transform::rotate({0, 0, 1}, 30),
+                  0.0941952f, 2.f, -0.306973f}};
+    for (const Case &c : cases) {
+        auto t = with(c.to_uv);
+        EXPECT_NEAR(t->eval_1(at_uv(0.3f, 0.4f)), c.value, 1e-5);
+        Vector2f g = t->eval_1_grad(at_uv(0.3f, 0.4f));
+        EXPECT_NEAR(g.x, c.du, 1e-4);
+        EXPECT_NEAR(g.y, c.dv, 1e-4);
+    }
+}
+
+TEST(RawConstant, FloatsAndVectorsAsGiven) {
+    // Mitsuba 3.9.1: a vector's eval is its components, its mean their average; an <rgb>
+    // value is an error.
+    auto v =
+        texture("rawconstant", {{"value", PropertyType::Vector, Vector3f(0.5f, 0.25f, 1), {}}});
+    EXPECT_EQ(v->eval(at_uv(0.1f, 0.2f)), Color(0.5f, 0.25f, 1));
+    EXPECT_NEAR(v->mean().r + v->mean().g + v->mean().b, 1.75f, 1e-6);
+    auto f = texture("rawconstant", {{"value", PropertyType::Float, -1.0, {}}});
+    EXPECT_EQ(f->eval(at_uv(0.1f, 0.2f)), Color(-1));
+    EXPECT_EQ(f->eval_1(at_uv(0.1f, 0.2f)), -1.f);
+    EXPECT_THROW(texture("rawconstant", {color("value", 0.5f)}), Error);
+    EXPECT_THROW(texture("rawconstant", {}), Error);
 }

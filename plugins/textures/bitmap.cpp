@@ -3,6 +3,7 @@
 #include "radiant/plugin.h"
 #include "radiant/texture.h"
 #include "radiant/wrap_mode.h"
+#include "uv_transform.h"
 
 #include "radiant/image_io.h"
 
@@ -13,12 +14,11 @@ namespace radiant {
 
 class Bitmap final : public Texture {
 public:
-    explicit Bitmap(const Properties &props) {
+    explicit Bitmap(const Properties &props) : m_to_uv(props) {
         std::string file = props.get_string("filename");
         std::string filter = props.get_string("filter_type", "bilinear");
         bool raw = props.get_bool("raw", false);
         props.ignore({"format"});
-        props.unsupported({"to_uv"});
         if (filter != "bilinear" && filter != "nearest")
             throw props.error("filter_type", "filter_type must be bilinear or nearest");
         m_wrap = read_wrap_mode(props, "repeat");
@@ -40,7 +40,8 @@ public:
     }
 
     Color eval(const SurfaceInteraction &si) const override {
-        float x = si.uv.x * m_w, y = si.uv.y * m_h;
+        Point2f uv = m_to_uv.apply(si.uv);
+        float x = uv.x * m_w, y = uv.y * m_h;
         if (m_nearest) return texel(int(std::floor(x)), int(std::floor(y)));
         x -= 0.5f, y -= 0.5f;
         int x0 = int(std::floor(x)), y0 = int(std::floor(y));
@@ -53,17 +54,19 @@ public:
     std::optional<Color> maximum() const override { return m_max; }
     TextureResolution resolution() const override { return {m_w, m_h}; }
 
-    /// The exact derivative of the bilinear (or, for nearest, piecewise constant) lookup.
+    /// The exact derivative of the bilinear (or, for nearest, piecewise constant) lookup,
+    /// with respect to the surface's uv.
     Vector2f eval_1_grad(const SurfaceInteraction &si) const override {
         if (m_nearest) return {0, 0};
-        float x = si.uv.x * m_w - 0.5f, y = si.uv.y * m_h - 0.5f;
+        Point2f uv = m_to_uv.apply(si.uv);
+        float x = uv.x * m_w - 0.5f, y = uv.y * m_h - 0.5f;
         int x0 = int(std::floor(x)), y0 = int(std::floor(y));
         float fx = x - x0, fy = y - y0;
         float v00 = texel(x0, y0).luminance(), v10 = texel(x0 + 1, y0).luminance();
         float v01 = texel(x0, y0 + 1).luminance(), v11 = texel(x0 + 1, y0 + 1).luminance();
         float du = ((v10 - v00) * (1 - fy) + (v11 - v01) * fy) * m_w;
         float dv = ((v01 - v00) * (1 - fx) + (v11 - v10) * fx) * m_h;
-        return {du, dv};
+        return m_to_uv.pull_back({du, dv});
     }
 
 private:
@@ -71,6 +74,7 @@ private:
         return m_texels[size_t(wrap_index(m_wrap, y, m_h) * m_w + wrap_index(m_wrap, x, m_w))];
     }
 
+    UvTransform m_to_uv;
     std::vector<Color> m_texels;
     Color m_mean, m_max{-Inf};
     int m_w = 0, m_h = 0;

@@ -2,6 +2,7 @@
 // v are both at most 1/2 or both above it, color1 elsewhere, after the 2D affine `to_uv`.
 #include "radiant/plugin.h"
 #include "radiant/texture.h"
+#include "uv_transform.h"
 
 #include <cmath>
 
@@ -9,14 +10,9 @@ namespace radiant {
 
 class Checkerboard final : public Texture {
 public:
-    explicit Checkerboard(const Properties &props) {
+    explicit Checkerboard(const Properties &props) : m_to_uv(props) {
         m_color0 = props.get_texture("color0", Color(0.4f));
         m_color1 = props.get_texture("color1", Color(0.2f));
-        // Mitsuba keeps rows x, y and columns x, y, translation of the 4x4 transform, so a
-        // <translate> moves the pattern (and a 3x3 <matrix> loses its last column, as there).
-        Matrix4 m = props.get_transform("to_uv", Transform()).matrix();
-        for (int r = 0; r < 2; ++r)
-            for (int c = 0; c < 3; ++c) m_to_uv[r][c] = float(m.m[r][c == 2 ? 3 : c]);
     }
 
     Color eval(const SurfaceInteraction &si) const override { return pick(si).eval(si); }
@@ -42,14 +38,13 @@ public:
 private:
     /// The texture of the square `si` lies in; `swapped` exchanges the two.
     const Texture &pick(const SurfaceInteraction &si, bool swapped = false) const {
-        float u = m_to_uv[0][0] * si.uv.x + m_to_uv[0][1] * si.uv.y + m_to_uv[0][2];
-        float v = m_to_uv[1][0] * si.uv.x + m_to_uv[1][1] * si.uv.y + m_to_uv[1][2];
-        bool hu = u - std::floor(u) > 0.5f, hv = v - std::floor(v) > 0.5f;
+        Point2f uv = m_to_uv.apply(si.uv);
+        bool hu = uv.x - std::floor(uv.x) > 0.5f, hv = uv.y - std::floor(uv.y) > 0.5f;
         return (hu == hv) != swapped ? *m_color0 : *m_color1;
     }
 
+    UvTransform m_to_uv;
     std::shared_ptr<Texture> m_color0, m_color1;
-    float m_to_uv[2][3];
 };
 
 } // namespace radiant
