@@ -395,8 +395,8 @@ TEST(PerturbedFrames, MatchMitsubaOnATiltedSurface) {
     // A shading frame, tangents and geometric normal in general position, and the values that
     // Mitsuba 3.9.1 (scalar_rgb, Python bindings) gives for the same textures at this point
     // (its pdfs are 3.6.4's; its values carry the bump shadowing, taken in the shading frame).
-    // The nested BSDFs are isotropic: for anisotropic ones Mitsuba's frame differs (see
-    // docs/scene-format.md), and so do the sampled directions, not their density.
+    // The anisotropic nested BSDFs check the perturbed frames' tangents (docs/scene-format.md);
+    // a value near 1e-17 is checked only for being tiny.
     const float h[4][4] = {{0.1f, 0.5f, 0.2f, 0.9f},
                            {0.3f, 0.8f, 0.6f, 0.0f},
                            {0.7f, 0.2f, 0.4f, 0.5f},
@@ -439,12 +439,27 @@ TEST(PerturbedFrames, MatchMitsubaOnATiltedSurface) {
          normals + RoughGGX,
          {0.1451929f, 0.06206375f, 0.02474014f},
          {0.1479441f, 0.06358435f, 0.03189148f}},
+        {"bumpmap",
+         height + R"(<float name="scale" value="0.3"/>)" + nested("roughconductor", AnisoParams),
+         {5.159585e-05f, 0.6674417f, 8.9299e-18f},
+         {5.183557e-05f, 0.6791928f, 9.3677e-18f}},
+        {"normalmap",
+         normals + nested("roughconductor", AnisoParams),
+         {2.562219e-06f, 0.2963537f, 0.f},
+         {2.564306e-06f, 0.2972778f, 0.f}},
+        {"normalmap",
+         normals +
+             R"(<boolean name="use_shadowing_function" value="false"/><bsdf type="diffuse"/>)",
+         {0.1179775f, 0.1134638f, 0.03886617f},
+         {0.235955f, 0.2269276f, 0.07773235f}},
     };
     for (const Case &c : cases) {
         auto b = test::make_bsdf(c.type, c.params);
         for (int i = 0; i < 3; ++i) {
-            EXPECT_NEAR(b->eval(Ctx, si, wos[i]).g, c.eval[i], 1e-5 * c.eval[i]) << c.params << i;
-            EXPECT_NEAR(b->pdf(Ctx, si, wos[i]), c.pdf[i], 1e-5 * c.pdf[i]) << c.params << i;
+            float tol = c.eval[i] < 1e-12f ? 1e-12f : 1e-5f * c.eval[i];
+            EXPECT_NEAR(b->eval(Ctx, si, wos[i]).g, c.eval[i], tol) << c.params << i;
+            tol = c.pdf[i] < 1e-12f ? 1e-12f : 1e-5f * c.pdf[i];
+            EXPECT_NEAR(b->pdf(Ctx, si, wos[i]), c.pdf[i], tol) << c.params << i;
         }
     }
 }

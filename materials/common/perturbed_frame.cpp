@@ -11,6 +11,8 @@ PerturbedFrameBSDF::PerturbedFrameBSDF(const Properties &props) {
         throw props.error("", props.plugin_name() + " takes exactly one nested <bsdf>");
     m_nested = std::static_pointer_cast<BSDF>(bsdfs[0]);
     m_flags = m_nested->flags();
+    m_flip_invalid = props.get_bool("flip_invalid_normals", true);
+    m_shadowing = props.get_bool("use_shadowing_function", true);
 }
 
 namespace {
@@ -31,13 +33,18 @@ float bump_shadowing(float cos_o, float cos_d) {
 
 } // namespace
 
+float PerturbedFrameBSDF::shadowing(float cos_o, const SurfaceInteraction &p,
+                                    const SurfaceInteraction &si) const {
+    return m_shadowing ? bump_shadowing(cos_o, dot(p.sh_frame.n, si.sh_frame.n)) : 1.f;
+}
+
 SurfaceInteraction PerturbedFrameBSDF::perturbed(const SurfaceInteraction &si) const {
     auto [n, tangent] = perturbation(si);
     // A normal on the other side of wi than the shading normal is mirrored about the latter
     // (its tangential part negated), as Mitsuba 3.9 does (Schüssler et al. 2017: shading
     // normals face the incident direction); measured on 98 such directions, where its conductor
     // reflects about that normal. wi below the shading normal (a mesh's vertex normals) counts.
-    if (si.wi.z * dot(si.wi, n) <= 0) n = Vector3f(-n.x, -n.y, n.z);
+    if (m_flip_invalid && si.wi.z * dot(si.wi, n) <= 0) n = Vector3f(-n.x, -n.y, n.z);
     SurfaceInteraction p = si;
     float len = norm(n);
     // Where the normal is not a usable direction (zero or NaN, e.g. a degenerate normal map
@@ -60,7 +67,7 @@ WeightedBSDFSample PerturbedFrameBSDF::sample(const BSDFContext &ctx, const Surf
     if (weight.is_black()) return {bs, {}};
     Vector3f wo = si.to_local(p.to_world(bs.wo));
     bool same_side = bs.wo.z * wo.z > 0;
-    float shadow = bump_shadowing(wo.z, dot(p.sh_frame.n, si.sh_frame.n));
+    float shadow = shadowing(wo.z, p, si);
     bs.wo = wo;
     return {bs, same_side ? weight * shadow : Color()};
 }
@@ -70,7 +77,7 @@ Color PerturbedFrameBSDF::eval(const BSDFContext &ctx, const SurfaceInteraction 
     SurfaceInteraction p = perturbed(si);
     Vector3f pwo = p.to_local(si.to_world(wo));
     if (!(wo.z * pwo.z > 0)) return {};
-    return m_nested->eval(ctx, p, pwo) * bump_shadowing(wo.z, dot(p.sh_frame.n, si.sh_frame.n));
+    return m_nested->eval(ctx, p, pwo) * shadowing(wo.z, p, si);
 }
 
 float PerturbedFrameBSDF::pdf(const BSDFContext &ctx, const SurfaceInteraction &si,

@@ -24,7 +24,8 @@ protected:
         Vector3f tangent;
     };
 
-    /// Takes the one nested BSDF (an error unless there is exactly one) and copies its flags.
+    /// Takes the one nested BSDF (an error unless there is exactly one) and copies its flags;
+    /// reads Mitsuba's `flip_invalid_normals` and `use_shadowing_function` (both true).
     explicit PerturbedFrameBSDF(const Properties &props);
     /// The perturbation at `si`.
     virtual Perturbation perturbation(const SurfaceInteraction &si) const = 0;
@@ -32,8 +33,12 @@ protected:
 private:
     /// A copy of `si` with the perturbed frame and wi expressed in it.
     SurfaceInteraction perturbed(const SurfaceInteraction &si) const;
+    /// The terminator shadowing of a direction at cos_o to the unperturbed normal, for the
+    /// perturbed interaction `p` of `si` (1 when switched off).
+    float shadowing(float cos_o, const SurfaceInteraction &p, const SurfaceInteraction &si) const;
 
     std::shared_ptr<BSDF> m_nested;
+    bool m_flip_invalid = true, m_shadowing = true;
 };
 
 } // namespace radiant
