@@ -58,29 +58,25 @@ Vector3f refract_about(Vector3f wi, Vector3f m, float cos_theta_t, float eta_ti)
     return m * (dot(wi, m) * eta_ti + cos_theta_t) - wi * eta_ti;
 }
 
-Vector3f reflect_about(Vector3f wi, Vector3f m) {
-    return m * (2 * dot(wi, m)) - wi;
-}
-
 } // namespace
 
 class Principled final : public BSDF {
 public:
     explicit Principled(const Properties &props) {
         m_base_color = props.get_texture("base_color", Color(0.5f));
-        m_roughness = weight(props, "roughness", 0.5f, 0, 1);
-        m_anisotropic = weight(props, "anisotropic", 0, 0, 1);
-        m_metallic = weight(props, "metallic", 0, 0, 1);
-        m_spec_trans = weight(props, "spec_trans", 0, 0, 1);
-        m_spec_tint = weight(props, "spec_tint", 0, 0, 1);
-        m_sheen = weight(props, "sheen", 0, 0, 1);
-        m_sheen_tint = weight(props, "sheen_tint", 0, 0, 1);
-        m_flatness = weight(props, "flatness", 0, 0, 1);
-        m_clearcoat = weight(props, "clearcoat", 0, 0, 1);
-        m_clearcoat_gloss = weight(props, "clearcoat_gloss", 0, 0, 1);
-        m_spec_rate = rate(props, "main_specular_sampling_rate");
-        m_clearcoat_rate = rate(props, "clearcoat_sampling_rate");
-        m_diffuse_rate = rate(props, "diffuse_reflectance_sampling_rate");
+        m_roughness = read_weight(props, "roughness", 0.5f, 0, 1);
+        m_anisotropic = read_weight(props, "anisotropic", 0, 0, 1);
+        m_metallic = read_weight(props, "metallic", 0, 0, 1);
+        m_spec_trans = read_weight(props, "spec_trans", 0, 0, 1);
+        m_spec_tint = read_weight(props, "spec_tint", 0, 0, 1);
+        m_sheen = read_weight(props, "sheen", 0, 0, 1);
+        m_sheen_tint = read_weight(props, "sheen_tint", 0, 0, 1);
+        m_flatness = read_weight(props, "flatness", 0, 0, 1);
+        m_clearcoat = read_weight(props, "clearcoat", 0, 0, 1);
+        m_clearcoat_gloss = read_weight(props, "clearcoat_gloss", 0, 0, 1);
+        m_spec_rate = read_rate(props, "main_specular_sampling_rate");
+        m_clearcoat_rate = read_rate(props, "clearcoat_sampling_rate");
+        m_diffuse_rate = read_rate(props, "diffuse_reflectance_sampling_rate");
         // Mitsuba enables transmission (and the inside view) when spec_trans is given as
         // anything but the number 0, a texture included.
         m_has_trans = props.type_of("spec_trans") == PropertyType::Object ||
@@ -217,22 +213,6 @@ public:
     }
 
 private:
-    /// A float parameter or texture; a plain number must lie in [lo, hi].
-    static std::shared_ptr<Texture> weight(const Properties &props, const char *name, float def,
-                                           float lo, float hi) {
-        if (props.has(name) && props.type_of(name) != PropertyType::Object) {
-            float v = props.get_float(name);
-            if (!(v >= lo && v <= hi))
-                throw props.error(name, fmt::format("{} must lie in [{}, {}]", name, lo, hi));
-        }
-        return props.get_float_texture(name, def);
-    }
-    static float rate(const Properties &props, const char *name) {
-        float v = props.get_float(name, 1.f);
-        if (!(v >= 0)) throw props.error(name, fmt::format("{} must not be negative", name));
-        return v;
-    }
-
     Params params(const SurfaceInteraction &si) const {
         return {m_base_color->eval(si),  m_roughness->eval_1(si),      m_anisotropic->eval_1(si),
                 m_metallic->eval_1(si),  m_spec_trans->eval_1(si),     m_spec_tint->eval_1(si),
@@ -240,13 +220,9 @@ private:
                 m_clearcoat->eval_1(si), m_clearcoat_gloss->eval_1(si)};
     }
 
-    /// Burley's mapping: alpha = roughness^2, stretched by aspect = sqrt(1 - 0.9 anisotropic);
-    /// Mitsuba keeps both at least 0.001.
+    /// The main specular lobe: Burley's GGX mapping of roughness and anisotropic.
     static MicrofacetDistribution distribution(const Params &p) {
-        float r2 = p.roughness * p.roughness, aspect = std::sqrt(1 - 0.9f * p.anisotropic);
-        return MicrofacetDistribution(MicrofacetDistribution::Type::GGX,
-                                      std::max(0.001f, r2 / aspect), std::max(0.001f, r2 * aspect),
-                                      true);
+        return ggx(p.roughness, p.anisotropic);
     }
     /// GTR1 roughness: 0.1 at clearcoat_gloss 0, down to 0.001 at 1.
     static float clearcoat_alpha(const Params &p) {
@@ -289,8 +265,8 @@ private:
         Color f = Color((1 - p.metallic) * (1 - p.spec_tint) * f_dielectric);
         if (p.metallic > 0) f += p.metallic * schlick_fresnel(p.base, cos_ih, m_eta);
         if (p.spec_tint > 0) {
-            float lum = p.base.luminance(), eta_it = cos_ih >= 0 ? m_eta : 1 / m_eta;
-            Color tint = lum > 0 ? p.base / lum : Color(1.f);
+            float eta_it = cos_ih >= 0 ? m_eta : 1 / m_eta;
+            Color tint = hue(p.base);
             f += (1 - p.metallic) * p.spec_tint *
                  schlick_fresnel(tint * schlick_r0(eta_it), cos_ih, m_eta);
         }
@@ -300,29 +276,12 @@ private:
     /// Burley's diffuse with retro-reflection, blended with the fake subsurface term by
     /// `flatness`, plus sheen; all times cos_o (front-side reflection only).
     static Color diffuse_and_sheen(const Params &p, Vector3f wi, Vector3f wo, Vector3f wh) {
-        float ci = std::abs(wi.z), co = std::abs(wo.z);
-        float fo = schlick_weight(co), fi = schlick_weight(ci);
-        float f_diff = (1 - 0.5f * fi) * (1 - 0.5f * fo);
-        float cos_d = dot(wh, wo), rr = 2 * p.roughness * cos_d * cos_d;
-        float f_retro = rr * (fo + fi + fo * fi * (rr - 1));
-        float shape = f_diff + f_retro;
-        if (p.flatness > 0) {
-            // Hanrahan-Krueger-like: Fss90 "flattens" the retro-reflection with roughness.
-            float fss90 = rr / 2;
-            float fss = (1 + (fss90 - 1) * fo) * (1 + (fss90 - 1) * fi);
-            float f_ss = 1.25f * (fss * (1 / (co + ci) - 0.5f) + 0.5f);
-            shape += (f_ss - shape) * p.flatness;
-        }
+        float ci = std::abs(wi.z), co = std::abs(wo.z), cos_d = dot(wh, wo);
+        float shape = diffuse_shape(p.roughness, p.flatness, ci, co, cos_d);
         Color value = p.base * (p.brdf() * co * InvPi * shape);
-        if (p.sheen > 0 && p.metallic < 1) {
-            Color tint(1.f);
-            if (p.sheen_tint > 0) {
-                float lum = p.base.luminance();
-                Color c = lum > 0 ? p.base / lum : Color(1.f);
-                tint = Color(1.f) + (c - Color(1.f)) * p.sheen_tint;
-            }
-            value += tint * (p.sheen * (1 - p.metallic) * schlick_weight(std::abs(cos_d)) * co);
-        }
+        if (p.sheen > 0 && p.metallic < 1)
+            value += sheen_color(p.base, p.sheen_tint) *
+                     (p.sheen * (1 - p.metallic) * schlick_weight(std::abs(cos_d)) * co);
         return value;
     }
 

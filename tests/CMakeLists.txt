@@ -164,6 +164,7 @@ radiant_test(test_spot_projector)
 target_link_libraries(test_serialized PRIVATE ZLIB::ZLIB)
 radiant_test(test_bsdfs)
 radiant_test(test_principled)
+radiant_test(test_principledthin)
 radiant_test(test_plastics)
 
 # The installed SDK and the plugin template (see tests/sdk/test_sdk.sh).

@@ -130,7 +130,7 @@ TEST(MitsubaPlugins, TheDocsTableTellsWhatRadiantHas) {
             EXPECT_NE(msg.find("docs/scene-format.md"), std::string::npos) << msg;
         }
     }
-    // Mitsuba 3.6.4 has 95 plugins in its plugins folder and 5 Python integrators; the table
-    // names them all (each once).
-    EXPECT_EQ(present + missing, 100);
+    // Mitsuba 3.6.4 has 95 plugins in its plugins folder and 5 Python integrators, and 3.9.1
+    // adds rawconstant; the table names them all (each once).
+    EXPECT_EQ(present + missing, 101);
 }

@@ -11,7 +11,8 @@ struct Named {
 };
 
 // Mitsuba 3.6.4's plugin folder (mitsuba/plugins/*.so) and its Python integrators, by the XML
-// tag that creates them; docs/scene-format.md lists them with what radiant supports.
+// tag that creates them, with 3.9.1's rawconstant; docs/scene-format.md lists them with what
+// radiant supports.
 const Named Plugins[] = {
     {"integrator", " aov depth direct moment path ptracer stokes volpath volpathmis prb "
                    "prb_basic prbvolpath direct_projective prb_projective "},
@@ -27,7 +28,7 @@ const Named Plugins[] = {
     {"film", " hdrfilm specfilm "},
     {"rfilter", " box catmullrom gaussian lanczos mitchell tent "},
     {"sampler", " independent ldsampler multijitter orthogonal stratified "},
-    {"texture", " bitmap checkerboard mesh_attribute volume "},
+    {"texture", " bitmap checkerboard mesh_attribute rawconstant volume "},
     {"spectrum", " blackbody d65 irregular regular srgb uniform "},
     {"medium", " heterogeneous homogeneous "},
     {"phase", " blendphase hg isotropic rayleigh sggx tabphase "},
