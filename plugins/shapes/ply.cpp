@@ -3,6 +3,7 @@
 #include "mesh_file.h"
 #include "ply_reader.h"
 #include "radiant/plugin.h"
+#include "tangent90.h"
 
 namespace radiant {
 
@@ -11,16 +12,11 @@ public:
     explicit PlyMesh(const Properties &props) : MeshFile(props, false, read_ply) {}
 
 #ifdef RADIANT_TEST_ROTATE_TANGENT
-    /// Built only into the test plugin `ply_tangent90`: the tangent frame turned by 90 degrees
-    /// about the normal (dp/du -> dp/dv, dp/dv -> -dp/du), a deliberate error that the
-    /// reference tests of scenes depending on the frame must reject.
+    /// The tangent frame turned by 90 degrees (tangent90.h), a deliberate error.
     SurfaceInteraction compute_surface_interaction(const Ray &ray, float t, uint32_t prim,
                                                    Point2f uv) const override {
         SurfaceInteraction si = Mesh::compute_surface_interaction(ray, t, prim, uv);
-        const Vector3f dp_du = si.dp_du;
-        si.dp_du = si.dp_dv, si.dp_dv = -dp_du;
-        si.sh_frame = Frame(si.sh_frame.t, -si.sh_frame.s, si.sh_frame.n);
-        si.wi = si.to_local(-ray.d);
+        rotate_tangent_90(si, ray);
         return si;
     }
 #endif

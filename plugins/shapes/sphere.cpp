@@ -4,6 +4,7 @@
 #include "radiant/plugin.h"
 #include "radiant/shape.h"
 #include "radiant/warp.h"
+#include "tangent90.h"
 #include "vector3d.h"
 
 namespace radiant {
@@ -82,6 +83,9 @@ public:
         si.wi = si.to_local(-ray.d);
         si.shape = this;
         si.prim_index = prim;
+#ifdef RADIANT_TEST_ROTATE_TANGENT
+        rotate_tangent_90(si, ray);
+#endif
         return si;
     }
 
@@ -139,7 +143,9 @@ public:
         return cone_pdf(m_radius * m_radius / dc2);
     }
 
-    float surface_area() const override { return m_area; }
+    float surface_area() const override {
+        return m_area;
+    }
 
     /// A UV sphere of 64 segments by 32 rings with exact vertex normals and Mitsuba's uvs.
     TriangleMesh to_mesh() const override {
