@@ -80,26 +80,29 @@ set_target_properties(test_roughdielectric_gain1pct PROPERTIES OUTPUT_NAME rough
   PREFIX "" SUFFIX ".so" CXX_VISIBILITY_PRESET hidden
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests/plugins/broken)
 # Deliberate errors of the tangent frame for the reference scenes flagged !reject=...: the ply
-# mesh and the sphere with their tangents turned by 90 degrees, and normalmap reading its green
-# channel flipped.
+# mesh, the sphere, the cylinder and the disk with their tangents turned by 90 degrees, and
+# normalmap reading its green channel flipped.
 radiant_test_plugin(test_ply_tangent90 ${PROJECT_SOURCE_DIR}/plugins/shapes/ply.cpp
   ${PROJECT_SOURCE_DIR}/plugins/shapes/ply_reader.cpp ${PROJECT_SOURCE_DIR}/plugins/shapes/mesh_file.cpp)
 target_link_libraries(test_ply_tangent90 PRIVATE radiant::core)
 target_compile_definitions(test_ply_tangent90 PRIVATE RADIANT_PLUGIN_NAME="ply_tangent90"
   RADIANT_TEST_ROTATE_TANGENT)
-radiant_test_plugin(test_sphere_tangent90 ${PROJECT_SOURCE_DIR}/plugins/shapes/sphere.cpp)
-target_link_libraries(test_sphere_tangent90 PRIVATE radiant::core)
-target_compile_definitions(test_sphere_tangent90 PRIVATE RADIANT_PLUGIN_NAME="sphere_tangent90"
-  RADIANT_TEST_ROTATE_TANGENT)
+foreach(shape sphere cylinder disk)
+  radiant_test_plugin(test_${shape}_tangent90 ${PROJECT_SOURCE_DIR}/plugins/shapes/${shape}.cpp)
+  target_link_libraries(test_${shape}_tangent90 PRIVATE radiant::core)
+  target_compile_definitions(test_${shape}_tangent90 PRIVATE
+    RADIANT_PLUGIN_NAME="${shape}_tangent90" RADIANT_TEST_ROTATE_TANGENT)
+  set_target_properties(test_${shape}_tangent90 PROPERTIES OUTPUT_NAME ${shape}_tangent90 PREFIX ""
+    SUFFIX ".so" CXX_VISIBILITY_PRESET hidden
+    LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests/plugins/broken)
+endforeach()
 radiant_test_plugin(test_normalmap_flipgreen ${PROJECT_SOURCE_DIR}/materials/normalmap.cpp)
 target_link_libraries(test_normalmap_flipgreen PRIVATE radiant-materials)
 target_compile_definitions(test_normalmap_flipgreen PRIVATE RADIANT_PLUGIN_NAME="normalmap_flipgreen"
   RADIANT_TEST_FLIP_GREEN)
-set_target_properties(test_ply_tangent90 test_sphere_tangent90 test_normalmap_flipgreen PROPERTIES
-  PREFIX "" SUFFIX ".so"
+set_target_properties(test_ply_tangent90 test_normalmap_flipgreen PROPERTIES PREFIX "" SUFFIX ".so"
   CXX_VISIBILITY_PRESET hidden LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests/plugins/broken)
 set_target_properties(test_ply_tangent90 PROPERTIES OUTPUT_NAME ply_tangent90)
-set_target_properties(test_sphere_tangent90 PROPERTIES OUTPUT_NAME sphere_tangent90)
 set_target_properties(test_normalmap_flipgreen PROPERTIES OUTPUT_NAME normalmap_flipgreen)
 # Broken variants of a photon integrator (integrators/photon/SOURCE.cpp with the shared photon
 # code and one definition) into tests/plugins/broken/NAME.so.

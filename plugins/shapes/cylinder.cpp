@@ -3,6 +3,7 @@
 // precision in the cylinder's own frame.
 #include "radiant/plugin.h"
 #include "radiant/shape.h"
+#include "tangent90.h"
 #include "vector3d.h"
 
 namespace radiant {
@@ -106,6 +107,9 @@ public:
         si.wi = si.to_local(-ray.d);
         si.shape = this;
         si.prim_index = prim;
+#ifdef RADIANT_TEST_ROTATE_TANGENT
+        rotate_tangent_90(si, ray);
+#endif
         return si;
     }
 
@@ -120,7 +124,9 @@ public:
         return ps;
     }
 
-    float surface_area() const override { return m_area; }
+    float surface_area() const override {
+        return m_area;
+    }
 
     /// 64 segments around by 8 rings along the axis, with exact normals and Mitsuba's uvs.
     TriangleMesh to_mesh() const override {
@@ -150,7 +156,9 @@ public:
 
 private:
     /// World point to the cylinder frame (axes orthonormal, so the transpose inverts).
-    Vector3d local(Vector3d p) const { return local_dir(p - m_origin); }
+    Vector3d local(Vector3d p) const {
+        return local_dir(p - m_origin);
+    }
     Vector3d local_dir(Vector3d v) const {
         return {dot(v, m_axes[0]), dot(v, m_axes[1]), dot(v, m_axes[2])};
     }

@@ -4,6 +4,7 @@
 #include "radiant/plugin.h"
 #include "radiant/shape.h"
 #include "radiant/warp.h"
+#include "tangent90.h"
 #include "vector3d.h"
 
 namespace radiant {
@@ -73,6 +74,9 @@ public:
         si.wi = si.to_local(-ray.d);
         si.shape = this;
         si.prim_index = prim;
+#ifdef RADIANT_TEST_ROTATE_TANGENT
+        rotate_tangent_90(si, ray);
+#endif
         return si;
     }
 
@@ -87,7 +91,9 @@ public:
         return ps;
     }
 
-    float surface_area() const override { return m_area; }
+    float surface_area() const override {
+        return m_area;
+    }
 
     /// A fan of 64 triangles. Each triangle has its own center vertex so that the polar uvs
     /// (undefined at r=0) interpolate without a jump across the fan.

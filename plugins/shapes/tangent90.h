@@ -1,6 +1,7 @@
-// A deliberate error built only into the test plugins ply_tangent90 and sphere_tangent90
-// (RADIANT_TEST_ROTATE_TANGENT): the tangent frame turned by 90 degrees about the normal, which
-// the reference tests of scenes that depend on the frame must reject.
+// A deliberate error built only into the test plugins ply_tangent90, sphere_tangent90,
+// cylinder_tangent90 and disk_tangent90 (RADIANT_TEST_ROTATE_TANGENT): the tangent frame turned by
+// 90 degrees about the normal, which the reference tests of scenes that depend on the frame must
+// reject.
 #pragma once
 
 #include "radiant/interaction.h"
