@@ -2,6 +2,7 @@
 // v are both at most 1/2 or both above it, color1 elsewhere, after the 2D affine `to_uv`.
 #include "radiant/plugin.h"
 #include "radiant/texture.h"
+#include "uv_transform.h"
 
 #include <cmath>
 
@@ -9,25 +10,21 @@ namespace radiant {
 
 class Checkerboard final : public Texture {
 public:
-    explicit Checkerboard(const Properties &props) {
+    explicit Checkerboard(const Properties &props) : m_to_uv(props) {
         m_color0 = props.get_texture("color0", Color(0.4f));
         m_color1 = props.get_texture("color1", Color(0.2f));
-        // Mitsuba keeps rows x, y and columns x, y, translation of the 4x4 transform, so a
-        // <translate> moves the pattern (and a 3x3 <matrix> loses its last column, as there).
-        Matrix4 m = props.get_transform("to_uv", Transform()).matrix();
-        for (int r = 0; r < 2; ++r)
-            for (int c = 0; c < 3; ++c) m_to_uv[r][c] = float(m.m[r][c == 2 ? 3 : c]);
     }
 
     Color eval(const SurfaceInteraction &si) const override { return pick(si).eval(si); }
 
-    /// Mitsuba 3.6's eval_1 swaps the two colours relative to its eval; radiant keeps one
-    /// pattern for both (see docs/scene-format.md).
-    float eval_1(const SurfaceInteraction &si) const override { return pick(si).eval_1(si); }
+    /// The pattern read as a float (a roughness, a weight) has the two colours swapped: Mitsuba
+    /// 3.9.1's eval_1 does so (measured: color1 where eval gives color0), and scenes that texture
+    /// a float with a checkerboard render as there only with the same choice.
+    float eval_1(const SurfaceInteraction &si) const override { return pick(si, true).eval_1(si); }
 
     /// The pattern is piecewise constant: only the nested textures vary.
     Vector2f eval_1_grad(const SurfaceInteraction &si) const override {
-        return pick(si).eval_1_grad(si);
+        return pick(si, true).eval_1_grad(si);
     }
 
     Color mean() const override { return (m_color0->mean() + m_color1->mean()) * 0.5f; }
@@ -39,15 +36,15 @@ public:
     }
 
 private:
-    const Texture &pick(const SurfaceInteraction &si) const {
-        float u = m_to_uv[0][0] * si.uv.x + m_to_uv[0][1] * si.uv.y + m_to_uv[0][2];
-        float v = m_to_uv[1][0] * si.uv.x + m_to_uv[1][1] * si.uv.y + m_to_uv[1][2];
-        bool hu = u - std::floor(u) > 0.5f, hv = v - std::floor(v) > 0.5f;
-        return hu == hv ? *m_color0 : *m_color1;
+    /// The texture of the square `si` lies in; `swapped` exchanges the two.
+    const Texture &pick(const SurfaceInteraction &si, bool swapped = false) const {
+        Point2f uv = m_to_uv.apply(si.uv);
+        bool hu = uv.x - std::floor(uv.x) > 0.5f, hv = uv.y - std::floor(uv.y) > 0.5f;
+        return (hu == hv) != swapped ? *m_color0 : *m_color1;
     }
 
+    UvTransform m_to_uv;
     std::shared_ptr<Texture> m_color0, m_color1;
-    float m_to_uv[2][3];
 };
 
 } // namespace radiant
