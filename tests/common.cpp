@@ -1,5 +1,7 @@
 #include "common.h"
+#include "radiant/compare.h"
 #include "radiant/scene.h"
+#include "stat/reference_scenes.h"
 
 #include <gtest/gtest.h>
 
@@ -102,6 +104,21 @@ std::string write_temp(const std::string &name, const std::string &text) {
     fs::create_directories(file.parent_path());
     std::ofstream(file) << text;
     return file.string();
+}
+
+CompareResult compare_with_reference(const std::string &name,
+                                     const std::map<std::string, std::string> &defines) {
+    const fs::path root = RADIANT_SOURCE_DIR;
+    auto list = read_reference_list(root);
+    auto it = std::find_if(list.begin(), list.end(), [&](auto &s) { return s.name == name; });
+    if (it == list.end()) throw Error(fmt::format("no scene '{}' in list.txt", name));
+    // As test_reference corrects: one comparison per scene, and one more per !whitted scene.
+    double comparisons = double(list.size());
+    for (const RefScene &s : list) comparisons += double(s.flags.count("whitted"));
+    CompareOptions o;
+    o.alpha = 1 - std::pow(0.99, 1.0 / comparisons);
+    Estimate e = render_reference_scene(root, *it, defines, {}, {}, 1024, 1);
+    return compare(e, read_reference(root, *it), o);
 }
 
 } // namespace radiant::test

@@ -9,6 +9,10 @@
 #include <string>
 #include <utility>
 
+namespace radiant {
+struct CompareResult;
+}
+
 namespace radiant::test {
 
 /// Renders a scene given as XML with `threads` threads; returns the developed film.
@@ -43,6 +47,12 @@ RunResult run_radiant(const std::string &args, const std::string &env = {});
 /// named in `skips`, which must be skipped; a table without a passed check fails.
 void expect_passes(const std::vector<CheckResult> &results,
                    const std::vector<std::string> &skips = {});
+
+/// Scene `name` of scenes/validation/list.txt rendered at the reference test's 1024 spp (seed 1,
+/// moments on) with `defines` added, compared with its reference at the reference suite's
+/// Šidák-corrected level: how a deliberate error fitted to one scene is shown to fail.
+CompareResult compare_with_reference(const std::string &name,
+                                     const std::map<std::string, std::string> &defines);
 
 /// Writes `text` to a fresh file in the test's temporary folder; returns its path.
 std::string write_temp(const std::string &name, const std::string &text);

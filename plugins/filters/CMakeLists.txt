@@ -1,3 +1,6 @@
 radiant_add_plugin(box SOURCES box.cpp)
 radiant_add_plugin(tent SOURCES tent.cpp)
 radiant_add_plugin(gaussian SOURCES gaussian.cpp)
+radiant_add_plugin(mitchell SOURCES mitchell.cpp)
+radiant_add_plugin(catmullrom SOURCES catmullrom.cpp)
+radiant_add_plugin(lanczos SOURCES lanczos.cpp)

@@ -1,0 +1,1 @@
+radiant_add_plugin(depth SOURCES depth.cpp)
