@@ -20,6 +20,7 @@ add_library(radiant-core SHARED
   src/sensor.cpp
   src/shape.cpp
   src/spectrum.cpp
+  src/spectrum_types.cpp
   src/texture.cpp
   src/transform.cpp
   src/volume.cpp

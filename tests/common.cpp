@@ -107,7 +107,8 @@ std::string write_temp(const std::string &name, const std::string &text) {
 }
 
 CompareResult compare_with_reference(const std::string &name,
-                                     const std::map<std::string, std::string> &defines) {
+                                     const std::map<std::string, std::string> &defines,
+                                     const std::string &from, const std::string &to) {
     const fs::path root = RADIANT_SOURCE_DIR;
     auto list = read_reference_list(root);
     auto it = std::find_if(list.begin(), list.end(), [&](auto &s) { return s.name == name; });
@@ -117,7 +118,7 @@ CompareResult compare_with_reference(const std::string &name,
     for (const RefScene &s : list) comparisons += double(s.flags.count("whitted"));
     CompareOptions o;
     o.alpha = 1 - std::pow(0.99, 1.0 / comparisons);
-    Estimate e = render_reference_scene(root, *it, defines, {}, {}, 1024, 1);
+    Estimate e = render_reference_scene(root, *it, defines, from, to, 1024, 1);
     return compare(e, read_reference(root, *it), o);
 }
 

@@ -50,9 +50,11 @@ void expect_passes(const std::vector<CheckResult> &results,
 
 /// Scene `name` of scenes/validation/list.txt rendered at the reference test's 1024 spp (seed 1,
 /// moments on) with `defines` added, compared with its reference at the reference suite's
-/// Šidák-corrected level: how a deliberate error fitted to one scene is shown to fail.
+/// Šidák-corrected level: how a deliberate error fitted to one scene is shown to fail. A
+/// non-empty `from` is replaced by `to` in the scene's text first.
 CompareResult compare_with_reference(const std::string &name,
-                                     const std::map<std::string, std::string> &defines);
+                                     const std::map<std::string, std::string> &defines,
+                                     const std::string &from = {}, const std::string &to = {});
 
 /// Writes `text` to a fresh file in the test's temporary folder; returns its path.
 std::string write_temp(const std::string &name, const std::string &text);

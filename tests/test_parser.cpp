@@ -105,9 +105,10 @@ TEST(Parser, UnknownPluginSuggestsCloseNamesAndListsFolders) {
 }
 
 TEST(Parser, SuggestionsAreOfTheKindTheElementNeeds) {
-    // 'ply' is as close to 'pth' as 'path' but is a shape.
+    // 'ply' is as close to 'pth' as 'path' but is a shape; 'depth' is an integrator too.
     std::string msg = parse_error(scene(R"(<integrator type="pth"/>)"));
-    EXPECT_NE(msg.find("unknown plugin 'pth'; did you mean 'path'?"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("unknown plugin 'pth'; did you mean 'path', 'depth'?"), std::string::npos)
+        << msg;
     EXPECT_EQ(msg.find("'ply'"), std::string::npos) << msg;
 }
 

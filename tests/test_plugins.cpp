@@ -106,24 +106,31 @@ TEST(MitsubaPlugins, TheDocsTableTellsWhatRadiantHas) {
         bool not_yet = status.rfind("not yet", 0) == 0;
         for (std::sregex_iterator n(names.begin(), names.end(), name); n != end; ++n) {
             std::string type = (*n)[1];
-            if (!not_yet) {
-                EXPECT_TRUE(fs::exists(plugins / (type + ".so")))
-                    << type << " is marked " << status;
-                ++present;
-                continue;
-            }
-            ++missing;
             std::string body =
                 tag == "spectrum"
                     ? R"(<shape type="sphere"><bsdf type="diffuse"><spectrum type=")" + type +
                           R"(" name="reflectance"/></bsdf></shape>)"
                     : "<" + tag + " type=\"" + type + "\"/>";
             std::string msg;
-            try {
-                load_scene_string(test::scene_xml(body));
-            } catch (const Error &e) {
-                msg = e.what();
+            if (not_yet || tag == "spectrum") {
+                try {
+                    load_scene_string(test::scene_xml(body));
+                } catch (const Error &e) {
+                    msg = e.what();
+                }
             }
+            if (!not_yet) {
+                // Spectra are colours that the parser makes, not plugins: a supported one may
+                // lack its required parameters here, but it is known.
+                if (tag == "spectrum")
+                    EXPECT_EQ(msg.find("not supported by radiant yet"), std::string::npos) << msg;
+                else
+                    EXPECT_TRUE(fs::exists(plugins / (type + ".so")))
+                        << type << " is marked " << status;
+                ++present;
+                continue;
+            }
+            ++missing;
             EXPECT_NE(msg.find("the Mitsuba 3 " + tag + " plugin '" + type + "'"),
                       std::string::npos)
                 << msg;

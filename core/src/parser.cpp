@@ -137,8 +137,25 @@ private:
             check_attributes(f, n, {"name", "value"});
             Vector3f v = vec3(f, n, 0, *this);
             p.type = PropertyType::Color, p.value = Color(v.x, v.y, v.z);
+        } else if (tag == "spectrum" && n.attribute("type")) {
+            std::string type = (*this)(f, n, "type");
+            if (!is_spectrum_type(type)) throw unknown_element(f, n);
+            check_attributes(f, n, {"type", "name"});
+            Properties sp(type, p.loc);
+            parse_children(f, n, sp);
+            bool clamped = false;
+            Color c = spectrum_type_to_rgb(
+                sp,
+                spectrum_use((*this)(f, n, "name"), std::string(n.parent().name()) == "emitter"),
+                &clamped);
+            sp.check_unused(PluginRegistry::instance().lenient(),
+                            [](const std::string &msg) { warn("{}", msg); });
+            if (clamped)
+                warn("{}: {} spectrum is outside the sRGB gamut or above 1; clamped to ({}, {}, "
+                     "{}) as Mitsuba clamps",
+                     p.loc.str(), type, c.r, c.g, c.b);
+            p.type = PropertyType::Color, p.value = c;
         } else if (tag == "spectrum") {
-            if (n.attribute("type")) throw unknown_element(f, n);
             check_attributes(f, n, {"name", "value", "filename"});
             // Mitsuba reads a spectrum directly inside an <emitter> as an emission spectrum.
             SpectrumUse use =

@@ -97,6 +97,18 @@ Color xyz_to_srgb(double x, double y, double z) {
             float(0.055648f * x + -0.204043f * y + 1.057311f * z)};
 }
 
+/// `c` with negative components set to 0, and for bounded uses components above 1 set to 1,
+/// as Mitsuba's parser clamps; `clamped` reports whether any was.
+Color clamp_for_use(Color c, SpectrumUse use, bool *clamped) {
+    float hi = use == SpectrumUse::Bounded ? 1.f : INFINITY;
+    bool clamp = false;
+    for (int k = 0; k < 3; ++k) clamp |= c[k] < 0 || c[k] > hi;
+    if (clamp)
+        for (int k = 0; k < 3; ++k) c[k] = std::clamp(c[k], 0.f, hi);
+    if (clamped) *clamped = clamp;
+    return c;
+}
+
 } // namespace
 
 SpectrumUse spectrum_use(const std::string &name, bool within_emitter) {
@@ -122,17 +134,23 @@ Color spectrum_to_rgb(const std::vector<double> &wl, const std::vector<double> &
         X += lookup(CieX, w) * v, Y += lookup(CieY, w) * v, Z += lookup(CieZ, w) * v;
     }
     double scale = (CieMax - CieMin) / Steps;
-    Color c = xyz_to_srgb(X * scale, Y * scale, Z * scale);
-    bool clamp = false;
-    for (int k = 0; k < 3; ++k) {
-        float hi = use == SpectrumUse::Bounded ? 1.f : INFINITY;
-        if (c[k] < 0 || c[k] > hi) clamp = true;
+    return clamp_for_use(xyz_to_srgb(X * scale, Y * scale, Z * scale), use, clamped);
+}
+
+Color spectrum_function_to_rgb(const std::function<double(double)> &f, SpectrumUse use,
+                               bool *clamped) {
+    // The trapezoid rule at 0.1 nm: the tables are linear between 5 nm samples, so its error
+    // is that of the smooth f alone, below 1e-7 of the result for a black body.
+    constexpr int Steps = 4700;
+    double X = 0, Y = 0, Z = 0;
+    for (int i = 0; i <= Steps; ++i) {
+        double w = CieMin + i * ((CieMax - CieMin) / Steps);
+        double v = f(w) * YNormalization * (i == 0 || i == Steps ? 0.5 : 1.0);
+        if (use != SpectrumUse::Emission) v *= lookup(D65, w) * D65Normalization;
+        X += lookup(CieX, w) * v, Y += lookup(CieY, w) * v, Z += lookup(CieZ, w) * v;
     }
-    if (clamp)
-        for (int k = 0; k < 3; ++k)
-            c[k] = std::clamp(c[k], 0.f, use == SpectrumUse::Bounded ? 1.f : INFINITY);
-    if (clamped) *clamped = clamp;
-    return c;
+    double scale = (CieMax - CieMin) / Steps;
+    return clamp_for_use(xyz_to_srgb(X * scale, Y * scale, Z * scale), use, clamped);
 }
 
 Color uniform_spectrum_to_rgb(double v, SpectrumUse use) {

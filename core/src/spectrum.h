@@ -2,7 +2,9 @@
 #pragma once
 
 #include "radiant/color.h"
+#include "radiant/properties.h"
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -26,8 +28,24 @@ SpectrumUse spectrum_use(const std::string &name, bool within_emitter);
 Color spectrum_to_rgb(const std::vector<double> &wavelengths, const std::vector<double> &values,
                       SpectrumUse use, bool *clamped = nullptr);
 
+/// Linear sRGB of the spectrum `f` (a function of the wavelength in nm) as Mitsuba's spectral
+/// variants measure it: the integral of f times the CIE 1931 curves over 360-830 nm (times
+/// D65 for other than emission uses), divided by the integral of y-bar. Clamped as
+/// spectrum_to_rgb clamps.
+Color spectrum_function_to_rgb(const std::function<double(double)> &f, SpectrumUse use,
+                               bool *clamped = nullptr);
+
 /// RGB of a uniform spectrum of value `v`: `v` itself, except for emission, where Mitsuba
 /// converts the flat spectrum (XYZ = v, v, v) to sRGB.
 Color uniform_spectrum_to_rgb(double v, SpectrumUse use);
+
+/// Whether `type` is a spectrum object radiant reads (`<spectrum type="...">`): uniform,
+/// d65, srgb, regular, irregular, blackbody.
+bool is_spectrum_type(const std::string &type);
+
+/// RGB of the spectrum object whose type and parameters `props` holds (is_spectrum_type),
+/// for use `use`; `clamped` reports a value clamped as spectrum_to_rgb clamps. Parameter errors
+/// are located at their entry.
+Color spectrum_type_to_rgb(const Properties &props, SpectrumUse use, bool *clamped);
 
 } // namespace radiant

@@ -38,6 +38,7 @@ public:
 
     /// Reject unknown parameters (default) or only warn about them.
     void set_lenient(bool lenient) { m_lenient = lenient; }
+    bool lenient() const { return m_lenient; }
 
 private:
     PluginRegistry();
