@@ -44,6 +44,17 @@ function(radiant_integrator_variant integrator name define folder)
 endfunction()
 # A deliberate error, for the reference tests' power checks.
 radiant_integrator_variant(path path_nomis RADIANT_TEST_DROP_NEE_MIS broken)
+# The stratified samplers with every draw reusing the first dimension: a deliberate error that
+# the sampler tests must catch.
+foreach(sampler stratified multijitter ldsampler)
+  radiant_test_plugin(test_${sampler}_reusedim ${PROJECT_SOURCE_DIR}/plugins/samplers/${sampler}.cpp)
+  target_link_libraries(test_${sampler}_reusedim PRIVATE radiant::core)
+  target_compile_definitions(test_${sampler}_reusedim PRIVATE
+    RADIANT_PLUGIN_NAME="${sampler}_reusedim" RADIANT_TEST_REUSE_DIMENSION)
+  set_target_properties(test_${sampler}_reusedim PROPERTIES OUTPUT_NAME ${sampler}_reusedim
+    PREFIX "" SUFFIX ".so" CXX_VISIBILITY_PRESET hidden
+    LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests/plugins/broken)
+endforeach()
 # Cosine-weighted directions instead of the BSDF's samples: the second estimator that makes
 # the references of scenes Mitsuba cannot render (tools/make_radiant_refs.sh).
 radiant_integrator_variant(path path_cosine RADIANT_TEST_COSINE_SAMPLING reference)
@@ -190,3 +201,4 @@ radiant_test(test_sensors)
 radiant_test(test_spectrum)
 radiant_test(test_filters)
 radiant_test(test_depth)
+radiant_test(test_samplers)
