@@ -46,7 +46,7 @@ endfunction()
 radiant_integrator_variant(path path_nomis RADIANT_TEST_DROP_NEE_MIS broken)
 # The stratified samplers with every draw reusing the first dimension: a deliberate error that
 # the sampler tests must catch.
-foreach(sampler stratified multijitter ldsampler)
+foreach(sampler stratified multijitter ldsampler orthogonal)
   radiant_test_plugin(test_${sampler}_reusedim ${PROJECT_SOURCE_DIR}/plugins/samplers/${sampler}.cpp)
   target_link_libraries(test_${sampler}_reusedim PRIVATE radiant::core)
   target_compile_definitions(test_${sampler}_reusedim PRIVATE

@@ -118,7 +118,8 @@ CompareResult compare_with_reference(const std::string &name,
     for (const RefScene &s : list) comparisons += double(s.flags.count("whitted"));
     CompareOptions o;
     o.alpha = 1 - std::pow(0.99, 1.0 / comparisons);
-    Estimate e = render_reference_scene(root, *it, defines, from, to, 1024, 1);
+    Estimate e =
+        render_reference_scene(root, *it, defines, from, to, it->test_spp ? it->test_spp : 1024, 1);
     return compare(e, read_reference(root, *it), o);
 }
 

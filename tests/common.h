@@ -48,7 +48,7 @@ RunResult run_radiant(const std::string &args, const std::string &env = {});
 void expect_passes(const std::vector<CheckResult> &results,
                    const std::vector<std::string> &skips = {});
 
-/// Scene `name` of scenes/validation/list.txt rendered at the reference test's 1024 spp (seed 1,
+/// Scene `name` of scenes/validation/list.txt rendered at the reference test's spp (seed 1,
 /// moments on) with `defines` added, compared with its reference at the reference suite's
 /// Šidák-corrected level: how a deliberate error fitted to one scene is shown to fail. A
 /// non-empty `from` is replaced by `to` in the scene's text first.

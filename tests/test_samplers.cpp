@@ -1,9 +1,9 @@
-// The stratified samplers `stratified`, `multijitter` and `ldsampler`: pure functions of (seed,
-// pixel, sample index, dimension); one sample per stratum in every dimension of a pixel (and, for
-// multijitter and ldsampler, in both 1D projections of a 2D draw); dimensions independent of each
-// other (a chi-square test that a build reusing a dimension fails); unbiased, with a lower variance
-// than `independent` on a smooth integrand. Their effect on renders is measured in
-// docs/validation.md ("Samplers").
+// The stratified samplers `stratified`, `multijitter`, `ldsampler` and `orthogonal`: pure functions
+// of (seed, pixel, sample index, dimension); one sample per stratum in every dimension of a pixel
+// (and, for the others, in both 1D projections of a 2D draw); dimensions independent of each other
+// (a chi-square test that a build reusing a dimension fails); unbiased, with a lower variance than
+// `independent` on a smooth integrand. Their effect on renders is measured in docs/validation.md
+// ("Samplers").
 #include "common.h"
 #include "radiant/plugin_registry.h"
 #include "radiant/sampler.h"
@@ -71,7 +71,7 @@ double independence_p(Sampler &s, uint32_t pixels,
 } // namespace
 
 TEST(Samplers, AreFunctionsOfSeedPixelIndexAndDimension) {
-    for (const char *type : {"stratified", "multijitter", "ldsampler"}) {
+    for (const char *type : {"stratified", "multijitter", "ldsampler", "orthogonal"}) {
         auto s = make(type, 16), t = make(type, 16);
         Draws a = draw(*s, 3, 5, 7);
         draw(*t, 9, 1, 2); // another sample first, on another copy
@@ -85,13 +85,14 @@ TEST(Samplers, AreFunctionsOfSeedPixelIndexAndDimension) {
 }
 
 TEST(Samplers, EveryDimensionIsStratified) {
-    for (const char *type : {"stratified", "multijitter", "ldsampler"})
+    for (const char *type : {"stratified", "multijitter", "ldsampler", "orthogonal"})
         for (uint32_t count : {16u, 64u, 12u}) {
             auto s = make(type, count);
             uint32_t n = s->sample_count();
             std::vector<float> a, c, bx, by, dx, dy;
             std::set<std::pair<int, int>> cells;
-            // stratified and ldsampler round 12 up to 16 (a 4x4 grid); multijitter keeps 3 x 4.
+            // stratified and ldsampler round 12 up to 16 (a 4x4 grid), orthogonal to 25 (5 x 5);
+            // multijitter keeps 3 x 4.
             uint32_t m = std::string(type) == "stratified" ? uint32_t(std::lround(std::sqrt(n)))
                                                            : uint32_t(std::sqrt(double(n)));
             uint32_t rows = n / m;
@@ -128,7 +129,7 @@ TEST(Samplers, DimensionsAreIndependentAndAReusedDimensionFails) {
         [](const Draws &d) { return std::pair(d.b.y, d.d.y); },
         [](const Draws &d) { return std::pair(d.a, d.b.x); }};
     PluginRegistry::instance().set_search_path({RADIANT_TEST_PLUGINS "/broken"});
-    for (const char *type : {"stratified", "multijitter", "ldsampler"}) {
+    for (const char *type : {"stratified", "multijitter", "ldsampler", "orthogonal"}) {
         auto s = make(type, 16);
         // The same plugin built with every draw reusing the first dimension (pattern and
         // jitter): the pairs of draws of one kind coincide, the mixed pair does not.
@@ -174,7 +175,7 @@ TEST(Samplers, UnbiasedWithLessVarianceThanIndependentOnASmoothIntegrand) {
     for (bool two_d : {false, true}) {
         auto indep = make("independent", 64);
         auto [mi, vi] = estimate(*indep, two_d);
-        for (const char *type : {"stratified", "multijitter", "ldsampler"}) {
+        for (const char *type : {"stratified", "multijitter", "ldsampler", "orthogonal"}) {
             auto s = make(type, 64);
             auto [m, v] = estimate(*s, two_d);
             EXPECT_NEAR(m, 1.0, 4 * std::sqrt(v / 4000)) << type << (two_d ? " 2D" : " 1D");
@@ -192,6 +193,15 @@ TEST(Samplers, SampleCountsRoundUpAsMitsubasDo) {
     EXPECT_EQ(make("ldsampler", 10)->sample_count(), 16u);
     EXPECT_EQ(make("ldsampler", 32)->sample_count(), 64u);
     EXPECT_EQ(make("ldsampler", 1)->sample_count(), 4u);
+    EXPECT_EQ(make("orthogonal", 16)->sample_count(), 25u);
+    EXPECT_EQ(make("orthogonal", 49)->sample_count(), 49u);
+    EXPECT_EQ(make("orthogonal", 1)->sample_count(), 4u);
+    try {
+        make("orthogonal", 27, R"(<integer name="strength" value="3"/>)");
+        ADD_FAILURE() << "orthogonal accepted strength 3";
+    } catch (const Error &e) {
+        EXPECT_NE(std::string(e.what()).find("not supported yet"), std::string::npos);
+    }
     // Mitsuba's ldsampler has no jitter: a scene that gives it one is refused.
     try {
         make("ldsampler", 16, R"(<boolean name="jitter" value="false"/>)");
@@ -208,7 +218,7 @@ TEST(Samplers, SampleCountsRoundUpAsMitsubasDo) {
 }
 
 TEST(Samplers, RendersAreBitIdenticalAcrossThreadCounts) {
-    for (const char *type : {"stratified", "multijitter", "ldsampler"}) {
+    for (const char *type : {"stratified", "multijitter", "ldsampler", "orthogonal"}) {
         std::string xml =
             test::scene_xml(R"(<shape type="sphere"/><emitter type="constant"/>)", 48, 16);
         xml.replace(xml.find("independent"), 11, type);

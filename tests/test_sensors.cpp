@@ -4,6 +4,7 @@
 // orthographic and thinlens, and their importance by the light-tracer furnace
 // (tests/test_direct_ptracer_aov.cpp).
 #include "common.h"
+#include "radiant/compare.h"
 #include "radiant/parser.h"
 #include "radiant/sensor.h"
 
@@ -152,4 +153,69 @@ TEST(Sensors, SampleDirectionInvertsSampleRay) {
         behind.p = ray.o - ray.d * 2;
         EXPECT_TRUE(s->sample_direction(behind, {0.5f, 0.5f}).weight.is_black()) << xml;
     }
+}
+
+TEST(RadianceMeter, OneRayFromOriginAlongDirectionAsMitsuba) {
+    // Mitsuba 3.9.1: origin (1, 2, 3), direction (0, 0, -2) gives the ray o = (1, 2, 2.99991),
+    // d = (0, 0, -1) for any film position, and the same from a look-at to_world.
+    const char *film = R"(<film type="hdrfilm"><integer name="width" value="1"/>
+        <integer name="height" value="1"/></film>)";
+    auto a =
+        load_scene_string(test::in_scene(fmt::format(
+                              R"(<sensor type="radiancemeter"><point name="origin" value="1, 2, 3"/>
+        <vector name="direction" value="0, 0, -2"/>{}</sensor>)",
+                              film)))
+            .sensor;
+    auto b = load_scene_string(test::in_scene(fmt::format(R"(<sensor type="radiancemeter">
+        <transform name="to_world"><lookat origin="1, 2, 3" target="1, 2, 0" up="0, 1, 0"/></transform>
+        {}</sensor>)",
+                                                          film)))
+                 .sensor;
+    for (auto *s : {a.get(), b.get()})
+        for (Point2f pos : {Point2f(0.3f, 0.7f), Point2f(0.9f, 0.1f)}) {
+            auto [ray, w] = s->sample_ray(pos, {0.5f, 0.5f});
+            expect_near(ray.o, {1, 2, 3}, 1e-4f, "origin");
+            expect_near(ray.d, {0, 0, -1}, 1e-6f, "direction");
+            EXPECT_EQ(w, Color(1.f));
+        }
+}
+
+TEST(RadianceMeter, ParametersAreCheckedAsMitsubaDoes) {
+    auto err = [](const std::string &xml) {
+        try {
+            load_scene_string(test::in_scene(xml));
+        } catch (const Error &e) {
+            return std::string(e.what());
+        }
+        return std::string();
+    };
+    const char *film = R"(<film type="hdrfilm"><integer name="width" value="1"/>
+        <integer name="height" value="1"/></film>)";
+    EXPECT_NE(err(R"(<sensor type="radiancemeter"/>)").find("the film must be 1x1"),
+              std::string::npos);
+    EXPECT_NE(
+        err(fmt::format(
+                R"(<sensor type="radiancemeter"><point name="origin" value="0, 0, 0"/>{}</sensor>)",
+                film))
+            .find("give both origin and direction"),
+        std::string::npos);
+    EXPECT_NE(err(fmt::format(R"(<sensor type="radiancemeter"><point name="origin" value="0, 0, 0"/>
+        <vector name="direction" value="0, 0, 1"/><transform name="to_world"/>{}</sensor>)",
+                              film))
+                  .find("not both"),
+              std::string::npos);
+    EXPECT_NE(
+        err(fmt::format(R"(<sensor type="radiancemeter"><float name="fov" value="30"/>{}</sensor>)",
+                        film))
+            .find("unknown parameter 'fov'"),
+        std::string::npos);
+}
+
+TEST(RadianceMeter, ReferenceSceneRejectsAMeterTwoDegreesOff) {
+    // The reference scene `radiancemeter` passes test_reference; its direction turned by 2
+    // degrees (a meter that misreads it) looks at another point of the sphere and must fail.
+    CompareResult r = test::compare_with_reference(
+        "radiancemeter", {}, R"(<vector name="direction" value="-0.3, -0.7, -4"/>)",
+        R"(<vector name="direction" value="-0.44, -0.7, -4"/>)");
+    EXPECT_FALSE(r.passed()) << r.summary();
 }
