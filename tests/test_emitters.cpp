@@ -3,6 +3,7 @@
 // means the test could tell. Emitters come from scene XML so that the parser, the plugins and
 // the scene's wiring of area lights into shapes are exercised end to end.
 #include "common.h"
+#include "radiant/compare.h"
 #include "radiant/image_io.h"
 #include "radiant/parser.h"
 #include "radiant/scene.h"
@@ -544,4 +545,34 @@ TEST(EmitterSelection, BySamplingWeightAsMitsuba) {
         <emitter type="point"/><emitter type="constant"/>
         <shape type="sphere"><emitter type="area"/></shape>)")));
     for (const auto &e : uniform.emitters()) EXPECT_FLOAT_EQ(uniform.pdf_emitter(e.get()), 1 / 3.f);
+}
+
+TEST(DirectionalArea, EmitsAlongTheNormalWithRadianceTimesArea) {
+    // Mitsuba 3.9.1: a default rectangle (area 4, normal +z) with a directionalarea of radiance
+    // 1 samples rays along +z of weight 4, and has flags Surface | DeltaDirection; nothing
+    // reaches it from a reference point.
+    Scene scene(load_scene_string(test::in_scene(R"(<shape type="rectangle">
+        <transform name="to_world"><rotate x="1" angle="-90"/></transform>
+        <emitter type="directionalarea"><rgb name="radiance" value="1, 2, 3"/></emitter></shape>)")));
+    const Emitter &e = *scene.emitters()[0];
+    EXPECT_EQ(e.flags(), uint32_t(EmitterSurface | EmitterDeltaDirection));
+    for (Point2f u : {Point2f(0.3f, 0.7f), Point2f(0.9f, 0.05f)}) {
+        EmitterRaySample r = e.sample_ray(u, {0.5f, 0.5f});
+        EXPECT_NEAR(r.ray.d.y, 1, 1e-6f);
+        EXPECT_NEAR(r.ray.o.y, 0, 1e-4f);
+        EXPECT_NEAR(r.weight.r, 4, 1e-5f);
+        EXPECT_NEAR(r.weight.b, 12, 1e-5f);
+    }
+    EXPECT_NEAR(e.power(), 8, 1e-5f);
+    SurfaceInteraction ref;
+    ref.p = {0, 2, 0};
+    EXPECT_EQ(e.sample_direction(ref, {0.5f, 0.5f}).weight, Color());
+}
+
+TEST(DirectionalArea, ReferenceSceneRejectsADiffuseAreaLight) {
+    // The reference scene `directionalarea` passes test_reference (by ptracer); the same light
+    // as a diffuse `area` emitter of the same radiance, the nearest mistake, must fail.
+    CompareResult r = test::compare_with_reference(
+        "directionalarea", {}, R"(<emitter type="directionalarea">)", R"(<emitter type="area">)");
+    EXPECT_FALSE(r.passed()) << r.summary();
 }
