@@ -11,10 +11,12 @@ using namespace radiant;
 
 namespace {
 
-/// A wall (z = 0, 20 wide) seen from (0, 0, 2) by `sensor` with near_clip 0.5, 3x3 pixels.
-Image wall(const std::string &sensor, const std::string &extra = {}) {
+/// A wall (z = 0, 20 wide) seen from (0, 0, 2) by `sensor` with near_clip 0.5, 3x3 pixels,
+/// rendered by `integrator`.
+Image wall(const std::string &sensor, const std::string &extra = {},
+           const std::string &integrator = R"(<integrator type="depth"/>)") {
     return test::render_string(fmt::format(R"(<scene version="3.0.0">
-        <integrator type="depth"/>
+        {}
         <sensor type="{}"><float name="near_clip" value="0.5"/>{}
             <transform name="to_world"><lookat origin="0, 0, 2" target="0, 0, 0" up="0, 1, 0"/></transform>
             <film type="hdrfilm"><integer name="width" value="3"/><integer name="height" value="3"/>
@@ -23,7 +25,7 @@ Image wall(const std::string &sensor, const std::string &extra = {}) {
         </sensor>
         <shape type="rectangle"><transform name="to_world"><scale value="10"/></transform></shape>
         </scene>)",
-                                           sensor, extra));
+                                           integrator, sensor, extra));
 }
 
 } // namespace
@@ -43,6 +45,20 @@ TEST(Depth, MeasuresFromTheNearPlane) {
     EXPECT_LE(c[0], 1.5f / min_cos);
     EXPECT_EQ(c[0], c[1]);
     EXPECT_EQ(c[0], c[2]);
+}
+
+TEST(Depth, AovDepthIsTheSame) {
+    // The aov integrator's depth channel measures as depth does (Mitsuba 3.9.1: 1.5048 in the
+    // centre pixel of this perspective view at near_clip 0.5; radiant's aov gave 2.0068, the
+    // distance from the camera's origin, before).
+    Image depth = wall("perspective"),
+          aov =
+              wall("perspective", {},
+                   R"(<integrator type="aov"><string name="aovs" value="dd:depth"/></integrator>)");
+    ASSERT_EQ(aov.channels.back(), "dd.T");
+    for (int y = 0; y < 3; ++y)
+        for (int x = 0; x < 3; ++x) EXPECT_FLOAT_EQ(aov.pixel(x, y)[3], depth.pixel(x, y)[0]);
+    EXPECT_NEAR(aov.pixel(1, 1)[3], 1.5048f, 2e-3f);
 }
 
 TEST(Depth, EscapingRaysGiveZero) {

@@ -92,7 +92,8 @@ public:
             }
             switch (k) {
             case AovType::Depth:
-                *aovs++ = si.t;
+                // From where the sensor starts the ray (its near plane), as `depth` and Mitsuba.
+                *aovs++ = si.t - ray.tmin;
                 break;
             case AovType::Position:
                 aovs = put(aovs, si.p);
