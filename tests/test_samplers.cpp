@@ -226,3 +226,17 @@ TEST(Samplers, RendersAreBitIdenticalAcrossThreadCounts) {
         EXPECT_EQ(one.data, two.data) << type;
     }
 }
+
+TEST(Samplers, ValuesStayBelowOneForLargeSampleCounts) {
+    // With N = 2^20 strata, (N - 1 + jitter) / N rounds to 1 in float once the jitter exceeds
+    // 15/16: without the clamp, one of 64 dimensions of the pixel's last-stratum samples gives
+    // 1 with probability 1 - (15/16)^64 = 98%.
+    auto s = make("stratified", 1u << 20);
+    float top = 0;
+    for (uint32_t i = 0; i < s->sample_count(); ++i) {
+        s->start(0, 0, i);
+        for (int d = 0; d < 64; ++d) top = std::max(top, s->next_1d());
+    }
+    EXPECT_LT(top, 1.f);
+    EXPECT_GT(top, 0.99999f);
+}

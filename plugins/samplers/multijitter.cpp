@@ -35,7 +35,7 @@ public:
                  sy = permute(s / m, n, pattern * 0x63d83595u);
         float x = (float(s % m) + (float(sy) + jitter(0)) / float(n)) / float(m);
         float y = (float(s / m) + (float(sx) + jitter(1)) / float(m)) / float(n);
-        return {x, y};
+        return {below_one(x), below_one(y)};
     }
 
 private:

@@ -49,7 +49,7 @@ public:
         }
         uint32_t stratum = permute(a_j, m_p, pattern * 0x51633e2du),
                  sub = permute(a_k, m_p, pattern * 0x68bc21ebu);
-        return (float(stratum) + (float(sub) + jitter(0)) / float(m_p)) / float(m_p);
+        return below_one((float(stratum) + (float(sub) + jitter(0)) / float(m_p)) / float(m_p));
     }
 
     /// Two consecutive dimensions.

@@ -6,6 +6,7 @@
 #include "radiant/properties.h"
 #include "radiant/sampler.h"
 
+#include <algorithm>
 #include <cstdint>
 
 namespace radiant {
@@ -20,6 +21,12 @@ inline uint64_t mix64(uint64_t z) {
 /// A float in [0, 1) from the top 24 bits of a hash (every value exactly representable).
 inline float hash_to_float(uint64_t h) {
     return float(h >> 40) * 0x1p-24f;
+}
+
+/// `x` kept below 1: (stratum + jitter) / N rounds to 1 in float for the last stratum when N
+/// is large and the jitter close to 1, and samplers must return values in [0, 1).
+inline float below_one(float x) {
+    return std::min(x, 0x1.fffffep-1f);
 }
 
 /// Element `i` of a pseudo-random permutation of [0, n) chosen by `seed` (Kensler 2013,
@@ -78,7 +85,7 @@ public:
     /// Stratum permute(index) of the N strata of [0, 1), jittered within it.
     float next_1d() override {
         uint32_t p = permute(m_index, m_sample_count, next_pattern());
-        return (float(p) + jitter(0)) / float(m_sample_count);
+        return below_one((float(p) + jitter(0)) / float(m_sample_count));
     }
 
 protected:

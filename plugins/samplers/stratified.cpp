@@ -28,8 +28,8 @@ public:
     Point2f next_2d() override {
         uint32_t res = grid(m_sample_count);
         uint32_t p = permute(m_index, res * res, next_pattern());
-        return {(float(p % res) + jitter(0)) / float(res),
-                (float(p / res) + jitter(1)) / float(res)};
+        return {below_one((float(p % res) + jitter(0)) / float(res)),
+                below_one((float(p / res) + jitter(1)) / float(res))};
     }
 
 private:
