@@ -186,6 +186,16 @@ TEST(Samplers, UnbiasedWithLessVarianceThanIndependentOnASmoothIntegrand) {
 }
 
 TEST(Samplers, SampleCountsRoundUpAsMitsubasDo) {
+    // Mitsuba 3.9.1's sample_count() after loading, for 10, 20, 30, 50, 100 and 128.
+    const uint32_t asked[] = {10, 20, 30, 50, 100, 128};
+    const uint32_t stratified[] = {16, 25, 36, 64, 100, 144},
+                   multijitter[] = {12, 20, 30, 56, 100, 132},
+                   ldsampler[] = {16, 64, 64, 64, 256, 256};
+    for (int i = 0; i < 6; ++i) {
+        EXPECT_EQ(make("stratified", asked[i])->sample_count(), stratified[i]) << asked[i];
+        EXPECT_EQ(make("multijitter", asked[i])->sample_count(), multijitter[i]) << asked[i];
+        EXPECT_EQ(make("ldsampler", asked[i])->sample_count(), ldsampler[i]) << asked[i];
+    }
     EXPECT_EQ(make("stratified", 10)->sample_count(), 16u);
     EXPECT_EQ(make("stratified", 64)->sample_count(), 64u);
     EXPECT_EQ(make("multijitter", 10)->sample_count(), 12u);
