@@ -10,6 +10,10 @@
 #include <utility>
 #include <vector>
 
+namespace radiant {
+struct CompareResult;
+}
+
 namespace radiant::test {
 
 /// Renders a scene given as XML with `threads` threads; returns the developed film.
@@ -49,6 +53,13 @@ void expect_passes(const std::vector<CheckResult> &results,
 /// for about a second: its worker threads exist only then, and a slow start (a sanitizer build)
 /// must not turn a signal into a kill before the handler is set.
 int start_rendering(const std::vector<std::string> &args);
+/// Scene `name` of scenes/validation/list.txt rendered at the reference test's spp (seed 1,
+/// moments on) with `defines` added, compared with its reference at the reference suite's
+/// Šidák-corrected level: how a deliberate error fitted to one scene is shown to fail. A
+/// non-empty `from` is replaced by `to` in the scene's text first.
+CompareResult compare_with_reference(const std::string &name,
+                                     const std::map<std::string, std::string> &defines,
+                                     const std::string &from = {}, const std::string &to = {});
 
 /// Writes `text` to a fresh file in the test's temporary folder; returns its path.
 std::string write_temp(const std::string &name, const std::string &text);
