@@ -360,3 +360,26 @@ TEST(Cli, PreviewIsWrittenDuringTheRender) {
     EXPECT_EQ(r.exit_code, 1);
     EXPECT_NE(r.output.find("must be a .png"), std::string::npos) << r.output;
 }
+
+TEST(Budgets, LightTracerAndSppmStopOnTime) {
+    // Integrators with their own loops honour the time budget between their windows or
+    // passes: asked for far more work than 0.5 s allows, each ends early, by time.
+    for (const char *integrator : {"ptracer", "sppm"}) {
+        std::string file = test::write_temp(
+            std::string(integrator) + ".xml",
+            test::scene_xml(R"(<shape type="sphere"/><emitter type="constant"/>)", 16, 1 << 20,
+                            fmt::format(R"(<integrator type="{}"/>)", integrator)));
+        std::string out = fs::path(file).parent_path() / (std::string(integrator) + ".exr");
+        auto start = std::chrono::steady_clock::now();
+        auto r = test::run_radiant("render " + file + " -q --time 0.5 -o " + out);
+        double seconds =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        ASSERT_EQ(r.exit_code, 0) << r.output;
+        Image img = read_image(out);
+        EXPECT_EQ(img.metadata["radiant:stopped_by"], "time") << integrator;
+        EXPECT_LT(seconds, 30) << integrator;
+        r = test::run_radiant("render " + file + " -q --checkpoint 10 -o " + out);
+        EXPECT_EQ(r.exit_code, 1) << integrator;
+        EXPECT_NE(r.output.find("need a sample-based integrator"), std::string::npos) << r.output;
+    }
+}

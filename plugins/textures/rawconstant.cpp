@@ -11,7 +11,8 @@ class RawConstant final : public Texture {
 public:
     explicit RawConstant(const Properties &props) {
         std::optional<PropertyType> type = props.type_of("value");
-        if (type == PropertyType::Vector) {
+        // A point is read as a vector too, as get_vector does (a dict's list of three numbers).
+        if (type == PropertyType::Vector || type == PropertyType::Point) {
             Vector3f v = props.get_vector("value");
             m_value = Color(v.x, v.y, v.z);
         } else if (type == PropertyType::Float) {

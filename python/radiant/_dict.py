@@ -98,6 +98,10 @@ class ScalarTransform4f:
         return out
 
 
+# Mitsuba's spectrum objects, written as <spectrum type=...> rather than as plugins.
+_SPECTRUM_TYPES = {"uniform", "d65", "blackbody", "srgb", "regular", "irregular"}
+
+
 class _Writer:
     def __init__(self, plugin_kind):
         self.plugin_kind = plugin_kind
@@ -134,7 +138,7 @@ class _Writer:
         if not isinstance(kind_type, str):
             raise ValueError(f"load_dict: {where}: an object needs a 'type' (a plugin name)")
         try:
-            tag = self.plugin_kind(kind_type)
+            tag = "spectrum" if kind_type in _SPECTRUM_TYPES else self.plugin_kind(kind_type)
         except Exception as e:
             raise type(e)(f"{where}: {e}") from None
         attrs = f"type={quoteattr(kind_type)}"
@@ -150,6 +154,9 @@ class _Writer:
                 continue
             if not isinstance(key, str):
                 raise TypeError(f"load_dict: {where}: keys must be str, got {key!r}")
+            if kind_type == "srgb" and key == "color" and isinstance(value, (list, tuple,
+                                                                             np.ndarray)):
+                value = {"type": "rgb", "value": value}
             self.entry(key, value, f"{where}[{key!r}]")
         self.line(f"</{tag}>", where)
 

@@ -61,7 +61,7 @@ class _Converter:
         """(key, value) of a property or object element."""
         self.sub(e)
         tag, name = e.tag, e.get("name")
-        if tag in OBJECT_TAGS:
+        if tag in OBJECT_TAGS or (tag == "spectrum" and e.get("type")):
             return name, self.obj(e)
         if tag == "ref":
             return name, {"type": "ref", "id": e.get("id")}
