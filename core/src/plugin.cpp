@@ -102,12 +102,19 @@ const PluginInfo &PluginRegistry::get(const std::string &name, PluginKind kind) 
     return *info;
 }
 
+/// Whether `file` exists; false (not an exception) for a name the file system refuses, such as
+/// a plugin type longer than a file name may be (found by fuzzing the scene loader).
+static bool plugin_file_exists(const fs::path &file) {
+    std::error_code ec;
+    return fs::exists(file, ec);
+}
+
 std::optional<PluginKind> PluginRegistry::kind_of(const std::string &name) {
     for (const Entry &e : m_loaded)
         if (e.name == name) return e.info->kind;
     for (const fs::path &dir : m_path) {
         fs::path file = dir / (name + ".so");
-        if (!fs::exists(file)) continue;
+        if (!plugin_file_exists(file)) continue;
         try {
             const PluginInfo *info = open(file, name);
             m_loaded.push_back({name, info});
@@ -127,7 +134,7 @@ const PluginInfo &PluginRegistry::find(const std::string &name, std::optional<Pl
     if (!info) {
         for (const fs::path &dir : m_path) {
             fs::path file = dir / (name + ".so");
-            if (fs::exists(file)) {
+            if (plugin_file_exists(file)) {
                 info = open(file, name);
                 m_loaded.push_back({name, info});
                 break;
@@ -208,7 +215,7 @@ std::vector<PluginInfo> PluginRegistry::list_all() {
     for (const std::string &name : available(m_path)) {
         try {
             for (const fs::path &dir : m_path)
-                if (fs::exists(dir / (name + ".so"))) {
+                if (plugin_file_exists(dir / (name + ".so"))) {
                     out.push_back(*open(dir / (name + ".so"), name));
                     break;
                 }
