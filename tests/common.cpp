@@ -25,7 +25,7 @@ Image render_string(const std::string &xml, int threads, const ParserOptions &op
     Scene scene(load_scene_string(xml, opts));
     RenderOptions ro;
     ro.threads = threads;
-    scene.integrator().preprocess(scene);
+    scene.integrator().preprocess(scene, ro);
     scene.integrator().render(scene, ro);
     return scene.sensor().film().develop();
 }

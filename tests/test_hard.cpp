@@ -75,8 +75,8 @@ TEST_P(Hard, RendersFiniteNonNegativeOrRefusesClearly) {
     Image img;
     try {
         Scene scene(load_scene_file(HardDir / (c.scene + ".xml"), opts));
-        scene.integrator().preprocess(scene);
         RenderOptions ro;
+        scene.integrator().preprocess(scene, ro);
         scene.integrator().render(scene, ro);
         img = scene.sensor().film().develop();
     } catch (const Error &e) {

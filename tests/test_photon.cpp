@@ -391,7 +391,7 @@ Image render_with(const test::RefScene &s, const std::string &integrator, uint32
     opts.defines = s.defines;
     opts.spp = spp, opts.seed = seed;
     Scene scene(load_scene_string(xml, opts, s.file, (Root / s.file).parent_path()));
-    scene.integrator().preprocess(scene);
+    scene.integrator().preprocess(scene, {});
     scene.integrator().render(scene, {});
     return scene.sensor().film().develop();
 }

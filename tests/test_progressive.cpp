@@ -58,7 +58,7 @@ struct Rendered {
 };
 
 Rendered render(Scene &scene, RenderOptions opts) {
-    scene.integrator().preprocess(scene);
+    scene.integrator().preprocess(scene, opts);
     RenderStats stats = scene.integrator().render(scene, opts);
     return {scene.sensor().film().develop(), stats};
 }
@@ -378,8 +378,105 @@ TEST(Budgets, LightTracerAndSppmStopOnTime) {
         Image img = read_image(out);
         EXPECT_EQ(img.metadata["radiant:stopped_by"], "time") << integrator;
         EXPECT_LT(seconds, 30) << integrator;
-        r = test::run_radiant("render " + file + " -q --checkpoint 10 -o " + out);
+        r = test::run_radiant("render " + file + " -q --target-error 0.1 -o " + out);
         EXPECT_EQ(r.exit_code, 1) << integrator;
-        EXPECT_NE(r.output.find("need a sample-based integrator"), std::string::npos) << r.output;
+        EXPECT_NE(r.output.find("needs a sample-based integrator"), std::string::npos) << r.output;
     }
+}
+
+namespace {
+
+/// A diffuse floor lit by a small area light off to the side (what every integrator renders,
+/// radiosity included), with `integrator`.
+std::string area_light_scene(const std::string &name, const std::string &integrator) {
+    return test::write_temp(
+        name + "-ckpt.xml",
+        test::scene_xml(R"(<shape type="rectangle"><bsdf type="diffuse"/></shape>
+    <shape type="rectangle">
+        <transform name="to_world"><scale value="0.3"/><rotate x="1" angle="180"/>
+            <translate x="0.8" z="1.5"/></transform>
+        <emitter type="area"><rgb name="radiance" value="20"/></emitter>
+    </shape>)",
+                        12, 4, integrator));
+}
+
+} // namespace
+
+TEST(Checkpoint, IntegratorsWithTheirOwnLoopsResumeBitForBit) {
+    // sppm saves its pixels' statistics after whole passes, photonmapper and radiosity rebuild
+    // their photon map or solution from the seed and go on with the tiled passes, and the light
+    // tracer saves the sums of its merged chunks (it resumes at its own spp, so it is stopped
+    // by a time budget here).
+    const std::vector<std::pair<std::string, std::string>> cases = {
+        {"sppm",
+         R"(<integrator type="sppm"><integer name="photon_count" value="2000"/></integrator>)"},
+        {"photonmapper",
+         R"(<integrator type="photonmapper"><integer name="global_photons" value="2000"/><integer name="caustic_photons" value="0"/></integrator>)"},
+        {"radiosity",
+         R"(<integrator type="radiosity"><float name="max_edge" value="0.5"/></integrator>)"},
+        {"ptracer", R"(<integrator type="ptracer"/>)"}};
+    for (const auto &[name, integrator] : cases) {
+        SCOPED_TRACE(name);
+        std::string file = area_light_scene(name, integrator);
+        std::string dir = fs::path(file).parent_path().string() + "/" + name;
+        fs::create_directories(dir);
+        const bool ptracer = name == "ptracer";
+        auto r = test::run_radiant("render " + file + " -q --threads 1 --pass-spp 2 " +
+                                   (ptracer ? "--spp 64 --time 0.000001" : "--spp 4") +
+                                   " --checkpoint 0.000001 -o " + dir + "/a.exr");
+        ASSERT_EQ(r.exit_code, 0) << r.output;
+        ASSERT_TRUE(fs::exists(dir + "/a.exr.state"));
+        if (ptracer) EXPECT_EQ(read_image(dir + "/a.exr").metadata["radiant:stopped_by"], "time");
+        r = test::run_radiant("render " + file + " -q --pass-spp 2 " +
+                              (ptracer ? "--spp 64" : "--spp 8") + " --resume " + dir +
+                              "/a.exr.state -o " + dir + "/b.exr");
+        ASSERT_EQ(r.exit_code, 0) << r.output;
+        r = test::run_radiant("render " + file + " -q --pass-spp 2 " +
+                              (ptracer ? "--spp 64" : "--spp 8") + " -o " + dir + "/c.exr");
+        ASSERT_EQ(r.exit_code, 0) << r.output;
+        Image a = read_image(dir + "/a.exr"), b = read_image(dir + "/b.exr"),
+              c = read_image(dir + "/c.exr");
+        EXPECT_EQ(b.data, c.data);
+        EXPECT_NE(a.data, c.data) << "the saved render must hold fewer samples";
+        double sum = 0;
+        for (float v : c.data) sum += v;
+        EXPECT_GT(sum, 0) << "the scene must be lit";
+    }
+    // The light tracer's chunks are cut from its total: another spp is refused in one line.
+    std::string file = area_light_scene("ptracer", R"(<integrator type="ptracer"/>)");
+    std::string dir = fs::path(file).parent_path().string() + "/ptracer";
+    auto r = test::run_radiant("render " + file + " -q --spp 128 --resume " + dir +
+                               "/a.exr.state -o " + dir + "/d.exr");
+    EXPECT_EQ(r.exit_code, 1) << r.output;
+    EXPECT_NE(r.output.find("resumes at the spp it was started with"), std::string::npos)
+        << r.output;
+}
+
+TEST(Budgets, RadiosityStopsItsSolveOnTimeAndResumesAtTheSameIteration) {
+    // A budget spent within the solve stops it after an iteration and renders the solution so
+    // far in one pass; the state records the iterations, so a resumed render solves to the same
+    // point: two resumes agree, and differ from one whose solve ran to the end.
+    std::string file = area_light_scene(
+        "radiosity-time",
+        R"(<integrator type="radiosity"><string name="solver" value="progressive"/><string name="display" value="direct"/><float name="max_edge" value="0.2"/><float name="residual" value="1e-9"/></integrator>)");
+    std::string dir = fs::path(file).parent_path().string() + "/radiosity-time";
+    fs::create_directories(dir);
+    auto r = test::run_radiant("render " + file + " --time 0.000001 --checkpoint 1000 -o " + dir +
+                               "/cut.exr");
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_NE(r.output.find("stopped the solve after 1 shots"), std::string::npos) << r.output;
+    Image cut = read_image(dir + "/cut.exr");
+    EXPECT_EQ(cut.metadata["radiant:stopped_by"], "time");
+    EXPECT_EQ(cut.metadata["radiant:spp"], "1");
+    std::vector<Image> resumed;
+    for (const char *out : {"r1.exr", "r2.exr"}) {
+        r = test::run_radiant("render " + file + " -q --spp 4 --resume " + dir + "/cut.exr.state" +
+                              " -o " + dir + "/" + out);
+        ASSERT_EQ(r.exit_code, 0) << r.output;
+        resumed.push_back(read_image(dir + "/" + out));
+    }
+    r = test::run_radiant("render " + file + " -q --spp 4 -o " + dir + "/full.exr");
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_EQ(resumed[0].data, resumed[1].data);
+    EXPECT_NE(resumed[0].data, read_image(dir + "/full.exr").data);
 }

@@ -105,7 +105,7 @@ FurnaceResult furnace(const std::string &name, const PluginCheckOptions &o, cons
                 <rfilter type="box"/></film></sensor>{}</scene>)",
             name, o.params, FurnacePasses, 1000 + run, body);
         Scene scene(load_scene_string(xml));
-        scene.integrator().preprocess(scene);
+        scene.integrator().preprocess(scene, {});
         scene.integrator().render(scene, {});
         Image img = scene.sensor().film().develop();
         double sum = 0;

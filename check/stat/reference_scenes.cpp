@@ -95,7 +95,7 @@ Estimate render_reference_scene(const fs::path &root, const RefScene &s,
             PluginRegistry::instance().create("moment", PluginKind::Integrator, props));
     }
     Scene scene(std::move(objs));
-    scene.integrator().preprocess(scene);
+    scene.integrator().preprocess(scene, {});
     scene.integrator().render(scene, {});
     return make_estimate(scene.sensor().film().develop(), nullptr, moments ? spp : 0);
 }

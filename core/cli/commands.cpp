@@ -64,12 +64,9 @@ int render(const RenderArgs &args) {
     Integrator &integrator = scene.integrator();
     const bool sample_based = dynamic_cast<SamplingIntegrator *>(&integrator) != nullptr;
     const bool want_state = args.checkpoint_every > 0 || !args.resume.empty();
-    if (want_state && !sample_based)
-        throw Error(fmt::format("--checkpoint and --resume need a sample-based integrator; "
-                                "'{}' is not one",
-                                integrator.plugin_name()));
-    if (!args.preview.empty() && !sample_based)
-        throw Error(fmt::format("--preview needs a sample-based integrator; '{}' is not one",
+    if ((want_state || !args.preview.empty()) && !integrator.resumable())
+        throw Error(fmt::format("--checkpoint, --resume and --preview need an integrator that "
+                                "renders in resumable passes; '{}' does not",
                                 integrator.plugin_name()));
     if (args.target_error > 0 && !sample_based)
         throw Error(fmt::format("--target-error needs a sample-based integrator; '{}' is not one",
@@ -101,7 +98,7 @@ int render(const RenderArgs &args) {
         double t = since_start();
         // The last call saves the completed passes, also after an interrupt.
         if (args.checkpoint_every > 0 && (r.last || t - last_checkpoint >= args.checkpoint_every)) {
-            write_checkpoint(state_file, key, *r.state);
+            write_checkpoint(state_file, key, r.state());
             last_checkpoint = t;
         }
         if (!args.preview.empty() && !r.last && t - last_preview >= args.preview_every) {
@@ -113,7 +110,8 @@ int render(const RenderArgs &args) {
     std::signal(SIGINT, on_stop_signal);
     std::signal(SIGTERM, on_stop_signal);
 
-    integrator.preprocess(scene);
+    integrator.preprocess(scene, opts);
+    opts.elapsed = since_start();
     RenderStats stats = integrator.render(scene, opts);
     bar.finish();
     std::signal(SIGINT, SIG_DFL);
@@ -128,7 +126,7 @@ int render(const RenderArgs &args) {
     img.metadata["radiant:invalid_samples"] = std::to_string(stats.invalid_samples);
     img.metadata["radiant:interrupted"] = stats.cancelled ? "true" : "false";
     img.metadata["radiant:stopped_by"] = stop_reason_name(stats.stopped_by);
-    if (sample_based) img.metadata["radiant:passes"] = std::to_string(stats.passes);
+    if (integrator.resumable()) img.metadata["radiant:passes"] = std::to_string(stats.passes);
     if (std::isfinite(stats.error_estimate))
         img.metadata["radiant:error_estimate"] = fmt::format("{:.6g}", stats.error_estimate);
     for (const fs::path &out : outputs) write_image(img, out, args.view);

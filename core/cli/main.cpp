@@ -51,10 +51,11 @@ int main(int argc, char **argv) {
     render->add_flag("--lenient", lenient, "Unknown scene parameters warn instead of failing");
     render->add_flag("-q,--quiet", ra.quiet, "No progress or information on stderr");
     render->add_option("--time", ra.time,
-                       "Seconds: start no pass that would end later (sample-based integrators; "
-                       "the light tracer stops between chunks, sppm between passes)");
+                       "Seconds: start no pass that would end later (sppm: photon passes; "
+                       "ptracer: windows of light-path chunks; radiosity also stops its solver)");
     render->add_option("--target-error", ra.target_error,
-                       "Stop once the estimated relMSE of the image is below this");
+                       "Stop once the estimated relMSE of the image is below this (integrators "
+                       "that render per camera sample)");
     render->add_option("--pass-spp", ra.pass_spp,
                        "Samples per pass (default: doubling, 1, 2, 4, ...)");
     render->add_option("--checkpoint", ra.checkpoint_every,

@@ -11,7 +11,8 @@ namespace radiant {
 
 namespace {
 
-constexpr char Magic[] = "radiant render state 1\n";
+// The format's version is the last character before the newline: 2 added `RenderState::extra`.
+constexpr char Magic[] = "radiant render state 2\n";
 
 struct Fnv {
     uint64_t h = 1469598103934665603ull;
@@ -85,6 +86,9 @@ void write_checkpoint(const fs::path &path, const CheckpointKey &key, const Rend
                           std::streamsize(tile.size() * sizeof(double)));
             }
         }
+        put(out, uint64_t(state.extra.size()));
+        out.write(reinterpret_cast<const char *>(state.extra.data()),
+                  std::streamsize(state.extra.size() * sizeof(double)));
         if (!out.flush())
             throw Error(fmt::format("cannot write the render state '{}'", tmp.string()));
     }
@@ -103,8 +107,10 @@ RenderState read_checkpoint(const fs::path &path, const CheckpointKey &key) {
     std::ifstream in(path, std::ios::binary);
     if (!in) throw refuse("cannot read it");
     std::string magic(sizeof Magic - 1, '\0');
-    if (!in.read(magic.data(), std::streamsize(magic.size())) || magic != Magic)
+    if (!in.read(magic.data(), std::streamsize(magic.size())) ||
+        magic.substr(0, magic.size() - 2) != std::string(Magic, sizeof Magic - 3))
         throw refuse("it is not a radiant render state");
+    if (magic != Magic) throw refuse("it was saved by another radiant version");
     CheckpointKey saved;
     RenderState state;
     if (!get_string(in, saved.version) || !get(in, saved.scene) || !get(in, saved.inputs) ||
@@ -121,21 +127,22 @@ RenderState read_checkpoint(const fs::path &path, const CheckpointKey &key) {
     if (saved.seed != key.seed)
         throw refuse(fmt::format("it was saved with seed {}, this render has seed {}", saved.seed,
                                  key.seed));
+    auto read_doubles = [&](std::vector<double> &v) {
+        uint64_t n;
+        if (!get(in, n) || n > (uint64_t(1) << 32))
+            throw refuse("the file is truncated or damaged");
+        v.resize(n);
+        if (!in.read(reinterpret_cast<char *>(v.data()), std::streamsize(n * sizeof(double))))
+            throw refuse("the file is truncated or damaged");
+    };
     for (auto *list : {&state.tiles, &state.moments}) {
         uint64_t tiles = 0;
         if (!get(in, tiles) || tiles > (uint64_t(1) << 24))
             throw refuse("the file is truncated or damaged");
         list->resize(tiles);
-        for (auto &tile : *list) {
-            uint64_t n;
-            if (!get(in, n) || n > (uint64_t(1) << 32))
-                throw refuse("the file is truncated or damaged");
-            tile.resize(n);
-            if (!in.read(reinterpret_cast<char *>(tile.data()),
-                         std::streamsize(n * sizeof(double))))
-                throw refuse("the file is truncated or damaged");
-        }
+        for (auto &tile : *list) read_doubles(tile);
     }
+    read_doubles(state.extra);
     return state;
 }
 

@@ -18,7 +18,7 @@ converge_series(Scene &scene, const Estimate &ref, size_t series, double budget,
         sampler.set_seed(1000 * series + step + 1);
         // A preprocess (photon maps, radiosity) depends on the seed and is part of the cost.
         auto start = std::chrono::steady_clock::now();
-        scene.integrator().preprocess(scene);
+        scene.integrator().preprocess(scene, opts);
         RenderStats stats = scene.integrator().render(scene, opts);
         if (stats.cancelled) break;
         ConvergePoint p;

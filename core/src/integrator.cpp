@@ -42,18 +42,20 @@ const char *stop_reason_name(StopReason reason) {
     return "?";
 }
 
+double RenderOptions::now() const {
+    if (clock) return clock();
+    return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
+        .count();
+}
+
 double Integrator::time_budget(const RenderOptions &opts) const {
     double budget = opts.time_budget;
     if (m_timeout > 0 && (budget <= 0 || m_timeout < budget)) budget = m_timeout;
-    return budget;
+    return budget > 0 ? std::max(budget - opts.elapsed, 1e-9) : 0.0;
 }
 
 RenderStats SamplingIntegrator::render(const Scene &scene, const RenderOptions &opts) {
-    auto now = [&] {
-        if (opts.clock) return opts.clock();
-        return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
-            .count();
-    };
+    auto now = [&] { return opts.now(); };
     const double start = now();
     const Sensor &sensor = scene.sensor();
     Film &film = sensor.film();
@@ -157,18 +159,23 @@ RenderStats SamplingIntegrator::render(const Scene &scene, const RenderOptions &
     RenderStats stats;
     stats.error_estimate = std::numeric_limits<double>::quiet_NaN();
     stats.stopped_by = StopReason::Samples;
-    // The state of the completed passes, for the after-pass hook.
+    // The state of the completed passes, for the after-pass hook, copied only when it asks.
     auto report = [&](bool last, double seconds) {
-        state.tiles.resize(tiles);
-        for (size_t k = 0; k < tiles; ++k) state.tiles[k] = blocks[k]->sums();
-        state.moments.resize(errors.size());
-        for (size_t k = 0; k < errors.size(); ++k) state.moments[k] = errors[k].sums();
         PassReport r;
         r.passes = stats.passes, r.spp = state.spp;
         r.samples = samples.load(), r.seconds = seconds;
         r.error = stats.error_estimate;
         r.last = last;
-        r.state = &state;
+        r.state = [&, copied = false]() mutable -> const RenderState & {
+            if (copied) return state;
+            copied = true;
+            state.tiles.resize(tiles);
+            for (size_t k = 0; k < tiles; ++k) state.tiles[k] = blocks[k]->sums();
+            state.moments.resize(errors.size());
+            for (size_t k = 0; k < errors.size(); ++k) state.moments[k] = errors[k].sums();
+            state.extra = preprocess_state();
+            return state;
+        };
         return r;
     };
     double last_pass_rate = 0, pass_start = start; // seconds per sample of the last pass

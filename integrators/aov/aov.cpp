@@ -67,8 +67,11 @@ public:
     bool supports_subsurface() const override {
         return !m_nested || m_nested->supports_subsurface();
     }
-    void preprocess(const Scene &scene) override {
-        if (m_nested) m_nested->preprocess(scene);
+    void preprocess(const Scene &scene, const RenderOptions &opts) override {
+        if (m_nested) m_nested->preprocess(scene, opts);
+    }
+    std::vector<double> preprocess_state() const override {
+        return m_nested ? m_nested->preprocess_state() : std::vector<double>{};
     }
     std::vector<std::string> aov_names() const override { return m_names; }
 

@@ -26,7 +26,10 @@ public:
 
     Transport transport() const override { return m_any->transport(); }
     bool supports_subsurface() const override { return m_any->supports_subsurface(); }
-    void preprocess(const Scene &scene) override { m_any->preprocess(scene); }
+    void preprocess(const Scene &scene, const RenderOptions &opts) override {
+        m_any->preprocess(scene, opts);
+    }
+    std::vector<double> preprocess_state() const override { return m_any->preprocess_state(); }
     RenderStats render(const Scene &scene, const RenderOptions &opts) override {
         if (m_nested) return SamplingIntegrator::render(scene, opts);
         m_any->set_record_moments(true);

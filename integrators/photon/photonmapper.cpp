@@ -63,7 +63,7 @@ public:
 
     bool supports_subsurface() const override { return true; }
 
-    void preprocess(const Scene &scene) override {
+    void preprocess(const Scene &scene, const RenderOptions &) override {
         EmitterTable emitters(scene);
         // Lookup radii are relative to the scene's size, as in Mitsuba 0.6.
         float size = scene.bounding_sphere().radius;

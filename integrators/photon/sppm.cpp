@@ -11,6 +11,7 @@
 #include "kernels.h"
 #include "photons.h"
 
+#include "radiant/error.h"
 #include "radiant/integrator.h"
 #include "radiant/logging.h"
 #include "radiant/plugin.h"
@@ -22,6 +23,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <limits>
 
 namespace radiant {
 
@@ -49,8 +51,11 @@ public:
 
     bool supports_subsurface() const override { return true; }
 
+    bool resumable() const override { return true; }
+
     RenderStats render(const Scene &scene, const RenderOptions &opts) override {
-        auto start = Clock::now();
+        auto now = [&] { return opts.now(); };
+        const double start = now();
         const Sensor &sensor = scene.sensor();
         Film &film = sensor.film();
         film.prepare(false);
@@ -71,67 +76,80 @@ public:
             r0 = float(std::sqrt(min_r2));
         }
         m_pixels.assign(n, Pixel{double(r0) * r0});
+        uint32_t done = 0;
+        if (opts.resume) {
+            // Pass k's random numbers depend on k alone: the saved pixels and pass count are
+            // all a resumed render needs to go on as if it had not stopped.
+            const std::vector<double> &saved = opts.resume->extra;
+            if (saved.size() != n * PixelValues)
+                fail("the saved state holds {} values, not the {} of sppm's {}x{} pixels",
+                     saved.size(), n * PixelValues, w, h);
+            for (size_t i = 0; i < n; ++i) m_pixels[i] = unpack(&saved[i * PixelValues]);
+            done = std::min(opts.resume->spp, passes);
+        }
         EmitterTable emitters(scene);
         Times t;
 
         RenderStats stats;
-        uint32_t done = 0;
+        RenderState state;
+        auto report = [&](bool last, double now_s) {
+            PassReport r;
+            r.passes = stats.passes, r.spp = done;
+            r.samples = uint64_t(stats.passes) * n, r.seconds = now_s - start;
+            r.error = std::numeric_limits<double>::quiet_NaN();
+            r.last = last;
+            r.state = [&]() -> const RenderState & {
+                state.spp = done;
+                state.extra.resize(n * PixelValues);
+                for (size_t i = 0; i < n; ++i) pack(m_pixels[i], &state.extra[i * PixelValues]);
+                return state;
+            };
+            return r;
+        };
         const double budget = time_budget(opts);
         tbb::task_arena arena(opts.threads > 0 ? opts.threads : tbb::task_arena::automatic);
         arena.execute([&] {
-            for (uint32_t pass = 0; pass < passes; ++pass) {
+            for (double pass_start = start; done < passes;) {
                 if (opts.cancel && opts.cancel->load()) {
                     stats.cancelled = true;
                     stats.stopped_by = StopReason::Interrupted;
                     break;
                 }
-                auto pass_start = Clock::now();
-                run_pass(scene, emitters, pass, t);
-                ++done;
+                run_pass(scene, emitters, done, t);
+                ++done, ++stats.passes;
                 if (opts.progress) opts.progress(double(done) / passes);
+                const double t_end = now();
+                if (opts.after_pass) {
+                    develop(film, done);
+                    if (!opts.after_pass(report(false, t_end))) {
+                        stats.cancelled = true;
+                        stats.stopped_by = StopReason::Interrupted;
+                        break;
+                    }
+                }
                 // A time budget ends the render before a pass that would not fit.
-                auto now = Clock::now();
-                if (budget > 0 &&
-                    std::chrono::duration<double>((now - start) + (now - pass_start)).count() >
-                        budget) {
-                    stats.stopped_by = pass + 1 < passes ? StopReason::Time : stats.stopped_by;
+                if (budget > 0 && done < passes && t_end - start + (t_end - pass_start) > budget) {
+                    stats.stopped_by = StopReason::Time;
                     break;
                 }
+                pass_start = t_end;
             }
         });
-
-        auto block = film.create_block(0, 0, w, h);
-        const double emitted = double(m_photons) * done;
-        for (size_t i = 0; i < n; ++i) {
-            const Pixel &px = m_pixels[i];
-            Color L;
-            if (done > 0) {
-                double k = uniform_kernel(0, float(px.r2)) / emitted;
-                for (int c = 0; c < 3; ++c) L[c] = float(px.le[c] / done + px.tau[c] * k);
-            }
-            if (!L.is_finite()) {
-                ++stats.invalid_samples;
-                continue;
-            }
-            block->put({float(i % w) + 0.5f, float(i / w) + 0.5f}, L);
-        }
-        film.put_block(*block);
+        stats.invalid_samples = develop(film, done);
+        const double end = now();
+        if (opts.after_pass) opts.after_pass(report(true, end));
         info("sppm: {} passes of {} photons; {:.0f} photons stored per pass, {} bytes per "
              "photon; camera {:.2f} s, photons {:.2f} s, grid {:.2f} s, gather {:.2f} s",
-             done, m_photons, done ? double(t.stored) / done : 0.0, sizeof(PhotonRecord), t.camera,
-             t.photons, t.grid, t.gather);
+             stats.passes, m_photons, stats.passes ? double(t.stored) / stats.passes : 0.0,
+             sizeof(PhotonRecord), t.camera, t.photons, t.grid, t.gather);
         stats.spp = done;
-        stats.passes = done;
-        stats.samples = uint64_t(done) * n;
-        stats.seconds = seconds_since(start);
+        stats.samples = uint64_t(stats.passes) * n;
+        stats.seconds = end - start;
         return stats;
     }
 
 private:
     using Clock = std::chrono::steady_clock;
-    static double seconds_since(Clock::time_point t) {
-        return std::chrono::duration<double>(Clock::now() - t).count();
-    }
 
     /// What a pixel keeps across passes.
     struct Pixel {
@@ -141,6 +159,42 @@ private:
         /// Emission seen along the camera paths, summed over passes.
         double le[3] = {0, 0, 0};
     };
+    /// A pixel as a saved state holds it: r2, n, tau and le.
+    static constexpr size_t PixelValues = 8;
+    static void pack(const Pixel &px, double *out) {
+        out[0] = px.r2, out[1] = px.n;
+        for (int c = 0; c < 3; ++c) out[2 + c] = px.tau[c], out[5 + c] = px.le[c];
+    }
+    static Pixel unpack(const double *in) {
+        Pixel px{in[0], in[1]};
+        for (int c = 0; c < 3; ++c) px.tau[c] = in[2 + c], px.le[c] = in[5 + c];
+        return px;
+    }
+
+    /// Writes the estimate after `done` passes into the film; returns how many pixels were
+    /// left out as NaN or infinite.
+    uint64_t develop(Film &film, uint32_t done) const {
+        const int w = film.width(), h = film.height();
+        auto block = film.create_block(0, 0, w, h);
+        const double emitted = double(m_photons) * done;
+        uint64_t invalid = 0;
+        for (size_t i = 0; i < m_pixels.size(); ++i) {
+            const Pixel &px = m_pixels[i];
+            Color L;
+            if (done > 0) {
+                double k = uniform_kernel(0, float(px.r2)) / emitted;
+                for (int c = 0; c < 3; ++c) L[c] = float(px.le[c] / done + px.tau[c] * k);
+            }
+            if (!L.is_finite()) {
+                ++invalid;
+                continue;
+            }
+            block->put({float(i % w) + 0.5f, float(i / w) + 0.5f}, L);
+        }
+        film.clear();
+        film.put_block(*block);
+        return invalid;
+    }
 
     /// This pass's camera path end: the first smooth surface, with the path's throughput.
     struct VisiblePoint {

@@ -6,6 +6,7 @@
 // in flight at once). The spread of the chunk
 // images gives each pixel's variance, which is how `moment` gets it from this integrator.
 #include "radiant/bsdf.h"
+#include "radiant/error.h"
 #include "radiant/integrator.h"
 #include "radiant/plugin.h"
 #include "radiant/sampler.h"
@@ -16,8 +17,8 @@
 #include <tbb/task_arena.h>
 
 #include <array>
-#include <chrono>
 #include <cmath>
+#include <limits>
 #include <mutex>
 #include <unordered_map>
 
@@ -35,9 +36,11 @@ public:
     }
 
     bool can_record_moments() const override { return true; }
+    bool resumable() const override { return true; }
 
     RenderStats render(const Scene &scene, const RenderOptions &opts) override {
-        auto start = std::chrono::steady_clock::now();
+        auto now = [&] { return opts.now(); };
+        const double start = now();
         const Sensor &sensor = scene.sensor();
         Film &film = sensor.film();
         const Sampler &proto = sensor.sampler();
@@ -51,35 +54,49 @@ public:
         for (const auto &shape : scene.shapes())
             if (shape->emitter()) shape_of[shape->emitter()] = shape.get();
 
+        // The merged chunks' sums (and sums of squares) per pixel and channel. Only whole
+        // chunks merge, in chunk order: the first chunk an interrupt cuts ends the image.
         std::vector<double> sum(npix * 3, 0.0), sum2(npix * 3, 0.0);
-        std::vector<std::unique_ptr<ImageBlock>> finished(chunks);
-        std::vector<uint64_t> finished_paths(chunks);
-        size_t next_merge = 0;
+        uint64_t merged = 0, invalid = 0;
+        if (opts.resume) {
+            // The chunks are cut from the total, so a state resumes at the spp it started with.
+            const std::vector<double> &saved = opts.resume->extra;
+            if (saved.size() != 3 + 6 * npix || saved[0] != double(total))
+                fail("the saved state is not a light tracer's at {}x{} and {} spp (its chunks "
+                     "are cut from the total, so it resumes at the spp it was started with)",
+                     w, h, spp);
+            merged = uint64_t(saved[1]), invalid = uint64_t(saved[2]);
+            std::copy(saved.begin() + 3, saved.begin() + 3 + 3 * npix, sum.begin());
+            std::copy(saved.begin() + 3 + 3 * npix, saved.end(), sum2.begin());
+        }
+        const uint64_t resumed = merged;
+        auto first_path = [&](uint64_t c) { return c * total / chunks; };
+        struct Finished {
+            std::unique_ptr<ImageBlock> block;
+            uint64_t invalid = 0;
+            bool whole = false;
+        };
+        std::vector<Finished> finished(chunks);
         std::mutex merge_mutex;
-        std::atomic<uint64_t> invalid{0}, traced{0};
-        std::atomic<bool> cancelled{false};
         auto stop = [&] { return opts.cancel && opts.cancel->load(std::memory_order_relaxed); };
 
         auto render_chunk = [&](uint64_t c) {
-            uint64_t first = c * total / chunks, last = (c + 1) * total / chunks, done = 0;
+            const uint64_t first = first_path(c), last = first_path(c + 1);
             auto block = film.create_block(0, 0, w, h);
             auto sampler = proto.clone();
-            uint64_t bad = 0;
-            for (uint64_t i = first; i < last && !stop(); ++i, ++done) {
+            uint64_t bad = 0, i = first;
+            for (; i < last && !stop(); ++i) {
                 // Light path i uses the random numbers of camera sample i / npix of pixel i % npix.
                 sampler->start(uint32_t(i % npix % w), uint32_t(i % npix / w), uint32_t(i / npix));
                 bad += trace(scene, sensor, shape_of, *sampler, *block, w, h);
             }
-            invalid += bad, traced += done;
-            if (stop()) cancelled = true;
             std::lock_guard lock(merge_mutex);
-            finished[c] = std::move(block);
-            finished_paths[c] = done;
-            while (next_merge < chunks && finished[next_merge]) {
-                ImageBlock &b = *finished[next_merge];
-                double scale = finished_paths[next_merge] > 0
-                                   ? double(npix) / double(finished_paths[next_merge])
-                                   : 0.0;
+            finished[c] = {std::move(block), bad, i == last};
+            while (merged < chunks && finished[merged].whole) {
+                const ImageBlock &b = *finished[merged].block;
+                // This chunk's own estimate of a pixel is npix / its paths times its splats.
+                const double scale =
+                    double(npix) / double(first_path(merged + 1) - first_path(merged));
                 for (int y = 0; y < h; ++y)
                     for (int x = 0; x < w; ++x) {
                         std::array<double, 3> s = b.color_sum(x, y);
@@ -87,43 +104,91 @@ public:
                         for (int j = 0; j < 3; ++j)
                             sum[k + j] += s[j], sum2[k + j] += (s[j] * scale) * (s[j] * scale);
                     }
-                finished[next_merge].reset();
-                ++next_merge;
-                if (opts.progress) opts.progress(double(next_merge) / double(chunks));
+                invalid += finished[merged].invalid;
+                finished[merged] = {};
+                ++merged;
+                if (opts.progress) opts.progress(double(merged) / double(chunks));
             }
+        };
+
+        RenderStats stats;
+        RenderState state;
+        auto report = [&](bool last, double now_s) {
+            PassReport r;
+            r.passes = stats.passes, r.spp = uint32_t(spp);
+            r.samples = first_path(merged) - first_path(resumed), r.seconds = now_s - start;
+            r.error = std::numeric_limits<double>::quiet_NaN();
+            r.last = last;
+            r.state = [&]() -> const RenderState & {
+                state.spp = uint32_t(spp);
+                state.extra = {double(total), double(merged), double(invalid)};
+                state.extra.insert(state.extra.end(), sum.begin(), sum.end());
+                state.extra.insert(state.extra.end(), sum2.begin(), sum2.end());
+                return state;
+            };
+            return r;
         };
 
         tbb::task_arena arena(opts.threads > 0 ? opts.threads : tbb::task_arena::automatic);
         // Chunks run in windows of twice the thread count: a block waits for every earlier one
-        // to merge, so this bounds the film-sized blocks alive at once.
+        // to merge, so this bounds the film-sized blocks alive at once. A window is the pass
+        // of this integrator: budgets, checkpoints and previews come between windows.
         const uint64_t window = 2 * uint64_t(std::max(1, arena.max_concurrency()));
         // A time budget ends the render before a window that would not fit; the image is
         // normalised by the paths traced, so it stays unbiased.
         const double budget = time_budget(opts);
-        bool over_time = false;
         arena.execute([&] {
-            auto window_start = std::chrono::steady_clock::now();
-            for (uint64_t c0 = 0; c0 < chunks && !stop() && !over_time; c0 += window) {
+            double window_start = start;
+            for (uint64_t c0 = merged; c0 < chunks;) {
+                const uint64_t c1 = std::min(chunks, c0 + window);
                 tbb::parallel_for(
-                    tbb::blocked_range<uint64_t>(c0, std::min(chunks, c0 + window), 1),
+                    tbb::blocked_range<uint64_t>(c0, c1, 1),
                     [&](const tbb::blocked_range<uint64_t> &r) {
                         for (uint64_t c = r.begin(); c != r.end(); ++c) render_chunk(c);
                     },
                     tbb::simple_partitioner());
-                auto now = std::chrono::steady_clock::now();
-                over_time =
-                    budget > 0 && c0 + window < chunks &&
-                    std::chrono::duration<double>((now - start) + (now - window_start)).count() >
-                        budget;
-                window_start = now;
+                if (merged < c1) {
+                    stats.cancelled = true;
+                    stats.stopped_by = StopReason::Interrupted;
+                    break;
+                }
+                ++stats.passes;
+                c0 = c1;
+                const double t = now();
+                if (opts.after_pass) {
+                    develop(film, sum, sum2, merged, chunks, total, spp);
+                    if (!opts.after_pass(report(false, t))) {
+                        stats.cancelled = true;
+                        stats.stopped_by = StopReason::Interrupted;
+                        break;
+                    }
+                }
+                if (budget > 0 && c0 < chunks && t - start + (t - window_start) > budget) {
+                    stats.stopped_by = StopReason::Time;
+                    break;
+                }
+                window_start = t;
             }
         });
-        // A stop between windows leaves the later chunks unrendered.
-        if (traced.load() < total && stop()) cancelled = true;
+        develop(film, sum, sum2, merged, chunks, total, spp);
+        const double end = now();
+        if (opts.after_pass) opts.after_pass(report(true, end));
 
-        // Pixel value: npix / paths * the sum of its splats. With moments, m2 is set so that
-        // (m2 - mean^2) / spp is the variance of the mean that the chunk images show.
-        const uint64_t paths = traced.load();
+        stats.spp = uint32_t(spp);
+        stats.samples = first_path(merged) - first_path(resumed);
+        stats.invalid_samples = invalid;
+        stats.seconds = end - start;
+        return stats;
+    }
+
+private:
+    /// Writes the image of the first `merged` of `chunks` chunks into the film: each pixel
+    /// npix / paths times the sum of its splats. With moments, m2 is set so that
+    /// (m2 - mean^2) / spp is the variance of the mean that the chunk images show.
+    void develop(Film &film, const std::vector<double> &sum, const std::vector<double> &sum2,
+                 uint64_t merged, uint64_t chunks, uint64_t total, uint64_t spp) const {
+        const int w = film.width(), h = film.height();
+        const uint64_t npix = uint64_t(w) * h, paths = merged * total / chunks;
         auto out = film.create_block(0, 0, w, h);
         for (int y = 0; y < h; ++y)
             for (int x = 0; x < w; ++x) {
@@ -134,28 +199,17 @@ public:
                     px[j] = mean;
                     if (!m_record_moments) continue;
                     // A single chunk (fewer than 2 light paths) shows no spread.
-                    double K = double(chunks);
+                    double K = double(merged);
                     double var_chunk =
                         K > 1 ? std::max(sum2[k + j] / K - mean * mean, 0.0) * K / (K - 1) : 0.0;
                     m2[j] = mean * mean + double(spp) * var_chunk / K;
                 }
                 out->set_pixel(x, y, px, m2);
             }
+        film.clear();
         film.put_block(*out);
-
-        RenderStats stats;
-        stats.spp = uint32_t(spp);
-        stats.samples = paths;
-        stats.invalid_samples = invalid;
-        stats.cancelled = cancelled;
-        if (cancelled) stats.stopped_by = StopReason::Interrupted;
-        if (over_time) stats.stopped_by = StopReason::Time;
-        stats.seconds =
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        return stats;
     }
 
-private:
     /// Traces one light path into `block`; returns the number of non-finite contributions.
     uint64_t trace(const Scene &scene, const Sensor &sensor,
                    const std::unordered_map<const Emitter *, const Shape *> &shape_of,

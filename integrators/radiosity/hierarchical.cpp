@@ -93,7 +93,7 @@ public:
             for (const SourceTriangle &s : m_mesh.sources()) change += push_pull(s.root, Color());
             st.residual = m_power > 0 ? change / m_power : 0;
             ++st.iterations;
-            if (!m_o.limited() && st.residual < m_o.residual) break;
+            if (m_o.stopped(st) || (!m_o.limited() && st.residual < m_o.residual)) break;
         }
     }
 
@@ -142,7 +142,7 @@ SolveStats solve_hierarchical(const Scene &scene, PatchMesh &mesh, const SolveOp
     h.cast(links, st);
     h.solve(links, st);
     // Refine again with the radiosities now known (BF refinement), until no link splits.
-    for (int pass = 0; pass < 8; ++pass) {
+    for (int pass = 0; pass < 8 && !st.stopped; ++pass) {
         std::vector<Link> next;
         size_t split = 0;
         for (const Link &l : links) {

@@ -20,6 +20,11 @@ double emitted_power(const PatchMesh &mesh) {
     return p;
 }
 
+bool SolveOptions::stopped(SolveStats &st) const {
+    st.stopped = st.stopped || (stop && stop(st.iterations));
+    return st.stopped;
+}
+
 uint64_t pair_seed(uint64_t a, uint64_t b, uint64_t c) {
     uint64_t h = 0xcbf29ce484222325ULL;
     for (uint64_t v : {a, b, c}) h = (h ^ v) * 0x100000001b3ULL, h ^= h >> 29;
@@ -68,6 +73,7 @@ SolveStats solve_progressive(const Scene &scene, PatchMesh &mesh, const SolveOpt
             unshot[target * n + j] += d;
         });
         st.form_factors += n - 1;
+        if (o.stopped(st)) break;
     }
     if (o.ambient && !o.limited() && power > 0) {
         // Cohen et al.'s ambient term: the unshot radiosity, spread uniformly and reflected

@@ -16,6 +16,7 @@
 #include "radiant/sampler.h"
 #include "radiant/scene.h"
 
+#include <functional>
 #include <memory>
 
 namespace radiant {
@@ -69,7 +70,7 @@ public:
 
     Transport transport() const override { return Transport::DiffuseOnly; }
 
-    void preprocess(const Scene &scene) override {
+    void preprocess(const Scene &scene, const RenderOptions &opts) override {
         for (const auto &em : scene.emitters()) {
             bool on_shape = false;
             for (const auto &s : scene.shapes()) on_shape = on_shape || s->emitter() == em.get();
@@ -88,9 +89,17 @@ public:
             info("radiosity: loaded the solution from '{}' ({} elements), not solving", m_load,
                  m_mesh->elements().size());
         } else {
+            m_opts.stop = stop_rule(opts);
             SolveStats st = m_solver == "progressive"  ? solve_progressive(scene, *m_mesh, m_opts)
                             : m_solver == "stochastic" ? solve_stochastic(scene, *m_mesh, m_opts)
                                                        : solve_hierarchical(scene, *m_mesh, m_opts);
+            m_opts.stop = nullptr;
+            m_iterations = st.iterations;
+            if (st.stopped && !opts.resume)
+                warn("radiosity: the {} stopped the solve after {} {}; rendering the solution "
+                     "so far",
+                     opts.cancel && opts.cancel->load() ? "interrupt" : "time budget",
+                     st.iterations, m_solver == "progressive" ? "shots" : "iterations");
             // With a bounce limit the iterative solvers stop at the limit, and their residual
             // is the power of the last bounce kept, not a convergence measure (progressive
             // refinement still shoots until its unshot power within the limit is small).
@@ -105,6 +114,9 @@ public:
         }
         m_mesh->interpolate_vertices();
     }
+
+    /// The solver's iterations: a resumed render solves to the same point.
+    std::vector<double> preprocess_state() const override { return {double(m_iterations)}; }
 
     Color Li(const Scene &scene, Sampler &sampler, const Ray &ray) const override {
         if (m_max_depth == 0 || !m_mesh) return {};
@@ -147,7 +159,24 @@ public:
     }
 
 private:
-    uint32_t m_max_depth;
+    /// When the solver stops early: at the saved iteration count when resuming, else after
+    /// the iteration during which the time budget ran out or an interrupt came.
+    std::function<bool(uint32_t)> stop_rule(const RenderOptions &opts) const {
+        if (opts.resume) {
+            const std::vector<double> &saved = opts.resume->extra;
+            if (saved.size() != 1) fail("the saved state is not a radiosity render's");
+            const auto cap = uint32_t(saved[0]);
+            return [cap](uint32_t it) { return it >= cap; };
+        }
+        const double budget = time_budget(opts);
+        // Used only while `preprocess` runs, so `opts` outlives it.
+        return [&opts, budget, start = opts.now()](uint32_t) {
+            return (opts.cancel && opts.cancel->load()) ||
+                   (budget > 0 && opts.now() - start > budget);
+        };
+    }
+
+    uint32_t m_max_depth, m_iterations = 0;
     std::string m_solver, m_save, m_load;
     bool m_gather, m_hide_emitters;
     float m_max_edge;

@@ -5,9 +5,18 @@
 #include "mesher.h"
 
 #include <cstddef>
+#include <functional>
 #include <limits>
 
 namespace radiant::radiosity {
+
+struct SolveStats {
+    size_t patches = 0, elements = 0, links = 0, form_factors = 0, bytes = 0;
+    uint32_t iterations = 0;
+    double residual = 0, seconds = 0;
+    /// Whether `SolveOptions::stop` ended the solve.
+    bool stopped = false;
+};
 
 struct SolveOptions {
     FormFactorOptions ff;
@@ -26,13 +35,12 @@ struct SolveOptions {
     /// Progressive refinement's ambient term (Cohen et al. 1988) added to the final solution.
     bool ambient = true;
     uint64_t seed = 0;
+    /// Asked after each iteration (shot, for progressive refinement) with the iterations done;
+    /// true ends the solve there, with the solution so far (budgets, interrupts, and a resumed
+    /// render that must stop where the saved one did).
+    std::function<bool(uint32_t)> stop;
+    bool stopped(SolveStats &st) const;
     bool limited() const { return bounces != std::numeric_limits<uint32_t>::max(); }
-};
-
-struct SolveStats {
-    size_t patches = 0, elements = 0, links = 0, form_factors = 0, bytes = 0;
-    uint32_t iterations = 0;
-    double residual = 0, seconds = 0;
 };
 
 /// Progressive refinement (Cohen et al. 1988) over the uniformly subdivided mesh.

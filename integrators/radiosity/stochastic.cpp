@@ -75,6 +75,7 @@ SolveStats solve_stochastic(const Scene &scene, PatchMesh &mesh, const SolveOpti
         for (size_t j = 0; j < n; ++j) el[leaf[j]].B += unshot[j];
         st.form_factors += rays;
         ++st.iterations;
+        if (o.stopped(st)) break;
     }
     mesh.pull();
     st.elements = el.size();

@@ -15,8 +15,8 @@
 #include <unistd.h>
 
 #include <atomic>
-#include <cmath>
 #include <chrono>
+#include <cmath>
 #include <condition_variable>
 #include <fstream>
 #include <map>
@@ -168,7 +168,10 @@ std::shared_ptr<Image> render(PyScene &ps, uint32_t spp, uint64_t seed, int thre
             opts.progress = [&](double f) { fraction = f; };
             opts.time_budget = time.value_or(0);
             opts.target_error = target_error.value_or(0);
-            scene->integrator().preprocess(*scene);
+            const auto start = std::chrono::steady_clock::now();
+            scene->integrator().preprocess(*scene, opts);
+            opts.elapsed =
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
             stats = scene->integrator().render(*scene, opts);
             *img = scene->sensor().film().develop();
             // Integrators that do not report progress still end at 1.

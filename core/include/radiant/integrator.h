@@ -41,13 +41,17 @@ enum class StopReason { Samples, Time, Error, Interrupted };
 /// "spp", "time", "error" or "interrupt", as the EXR metadata records it.
 const char *stop_reason_name(StopReason reason);
 
-/// What a sample-based render has accumulated: each tile's block sums (in tile order, as
+/// What a render has accumulated: each tile's block sums (in tile order, as
 /// `ImageBlock::sums` gives them), each tile's sums for the error estimate (with a target
 /// error; empty otherwise) and the samples every pixel has. A checkpoint saves it; a render
 /// given one continues from it.
 struct RenderState {
     uint32_t spp = 0;
     std::vector<std::vector<double>> tiles, moments;
+    /// What the integrator keeps beyond the tiles: the statistics of one that does not use the
+    /// tiled loop (sppm's pixels, the light tracer's sums), or what its preprocess needs to
+    /// rebuild the same (radiosity's solver iterations, `Integrator::preprocess_state`).
+    std::vector<double> extra;
 };
 
 /// What the render loop reports after each pass.
@@ -59,8 +63,9 @@ struct PassReport {
     double seconds = 0;
     /// The estimated relMSE of the image (with `target_error`); NaN otherwise.
     double error = 0;
-    /// The accumulated sums; the film already holds them merged.
-    const RenderState *state = nullptr;
+    /// The accumulated sums (the film already holds them merged), copied on the first call:
+    /// only a hook that saves them pays for the copy.
+    std::function<const RenderState &()> state;
     /// The call after the render has ended (its return value is ignored), with the state of
     /// the completed passes.
     bool last = false;
@@ -84,11 +89,16 @@ struct RenderOptions {
     double target_error = 0;
     /// Seconds from an arbitrary origin; the steady clock when empty (tests replace it).
     std::function<double()> clock;
+    /// The time by `clock` (the steady clock when it is empty), which budgets are judged by.
+    double now() const;
     /// Called after each pass (checkpoints, previews), returning false to stop the render,
     /// and once more when it has ended.
     std::function<bool(const PassReport &)> after_pass;
     /// Continue from this state (same scene, seed and film) instead of from no samples.
     const RenderState *resume = nullptr;
+    /// Seconds this render spent before `render` (in `preprocess`): the time budget counts
+    /// them.
+    double elapsed = 0;
 };
 
 struct RenderStats {
@@ -115,15 +125,25 @@ public:
     /// material as its bare boundary (a clear dielectric), so the parser refuses the scene.
     virtual bool supports_subsurface() const { return false; }
     /// Work done once before rendering (photon maps, radiosity solutions); nothing by default.
-    virtual void preprocess(const Scene &scene) {}
+    /// `opts` carries the budgets and the interrupt flag a long preprocess may honour, and the
+    /// state a resumed render continues from (`preprocess_state` of the saved one).
+    virtual void preprocess(const Scene &scene, const RenderOptions &opts) {}
+    /// What a saved render state must keep for `preprocess` to rebuild the same result on
+    /// resume (radiosity: how many solver iterations a budget let it finish); empty by default.
+    virtual std::vector<double> preprocess_state() const { return {}; }
     /// Renders the scene's sensor into its film.
     virtual RenderStats render(const Scene &scene, const RenderOptions &opts) = 0;
+    /// Whether `render` calls `RenderOptions::after_pass` with a state it can continue from
+    /// (`RenderOptions::resume`) and the film developed so far: checkpoints and previews need
+    /// it. False by default.
+    virtual bool resumable() const { return false; }
     /// Mitsuba's `timeout` (seconds, read for every integrator; 0: none): like
     /// `RenderOptions::time_budget`.
     float timeout() const { return m_timeout; }
     void set_timeout(float seconds) { m_timeout = seconds; }
-    /// The time budget of a render with `opts`: the smaller of `opts.time_budget` and
-    /// `timeout()` where set, 0 for none.
+    /// The seconds left of the time budget of a render with `opts`: the smaller of
+    /// `opts.time_budget` and `timeout()` where set, less `opts.elapsed` (at least a nanosecond,
+    /// which leaves one pass); 0 for none.
     double time_budget(const RenderOptions &opts) const;
 
     /// Whether `render` can keep second moments in the film itself, for integrators that do not
@@ -143,6 +163,7 @@ public:
     /// sums grow in sample order and merge into the film in tile order, so the image depends
     /// on neither the thread count nor, with a box filter, the pass schedule.
     RenderStats render(const Scene &scene, const RenderOptions &opts) override;
+    bool resumable() const override { return true; }
     /// Radiance arriving along `ray`.
     virtual Color Li(const Scene &scene, Sampler &sampler, const Ray &ray) const = 0;
     /// Whether the film keeps second moments of the samples (the `moment` integrator).
