@@ -14,8 +14,11 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <condition_variable>
 #include <csignal>
 #include <cstdio>
+#include <mutex>
+#include <thread>
 #include <unistd.h>
 
 namespace fs = std::filesystem;
@@ -28,6 +31,16 @@ static std::atomic<int> g_signal{0};
 extern "C" void on_stop_signal(int sig) {
     g_signal = sig;
     g_interrupted = true;
+}
+
+static void stop_ticker(std::thread &ticker, std::mutex &m, std::condition_variable &wake,
+                        bool &running) {
+    {
+        std::lock_guard lock(m);
+        running = false;
+    }
+    wake.notify_all();
+    ticker.join();
 }
 
 int render(const RenderArgs &args) {
@@ -83,7 +96,17 @@ int render(const RenderArgs &args) {
     RenderOptions opts;
     opts.threads = args.threads;
     opts.cancel = &g_interrupted;
-    opts.progress = [&](double f) { bar.update(f); };
+    // The render's threads report progress as they go; a ticker redraws the bar twice a second
+    // whatever the integrator does (a preprocess that reports nothing, long passes).
+    std::mutex bar_mutex;
+    std::condition_variable bar_wake;
+    double fraction = 0;
+    bool rendering = true;
+    opts.progress = [&](double f) {
+        std::lock_guard lock(bar_mutex);
+        fraction = f;
+        bar.update(f);
+    };
     opts.passes.fixed_spp = args.pass_spp;
     opts.time_budget = args.time;
     opts.target_error = args.target_error;
@@ -94,7 +117,10 @@ int render(const RenderArgs &args) {
     };
     double last_checkpoint = 0, last_preview = 0;
     opts.after_pass = [&](const PassReport &r) {
-        bar.set_pass(r.passes, r.spp, r.error);
+        {
+            std::lock_guard lock(bar_mutex);
+            bar.set_pass(r.passes, r.spp, r.error);
+        }
         double t = since_start();
         // The last call saves the completed passes, also after an interrupt.
         if (args.checkpoint_every > 0 && (r.last || t - last_checkpoint >= args.checkpoint_every)) {
@@ -110,9 +136,21 @@ int render(const RenderArgs &args) {
     std::signal(SIGINT, on_stop_signal);
     std::signal(SIGTERM, on_stop_signal);
 
-    integrator.preprocess(scene, opts);
-    opts.elapsed = since_start();
-    RenderStats stats = integrator.render(scene, opts);
+    std::thread ticker([&] {
+        std::unique_lock lock(bar_mutex);
+        while (!bar_wake.wait_for(lock, std::chrono::milliseconds(500), [&] { return !rendering; }))
+            bar.update(fraction);
+    });
+    RenderStats stats;
+    try {
+        integrator.preprocess(scene, opts);
+        opts.elapsed = since_start();
+        stats = integrator.render(scene, opts);
+    } catch (...) {
+        stop_ticker(ticker, bar_mutex, bar_wake, rendering);
+        throw;
+    }
+    stop_ticker(ticker, bar_mutex, bar_wake, rendering);
     bar.finish();
     std::signal(SIGINT, SIG_DFL);
     std::signal(SIGTERM, SIG_DFL);

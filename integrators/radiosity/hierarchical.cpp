@@ -153,7 +153,8 @@ SolveStats solve_hierarchical(const Scene &scene, PatchMesh &mesh, const SolveOp
                 next.push_back(l);
             }
         }
-        if (split == 0) break;
+        // Casting the new links is the slow part: a spent budget stops before it.
+        if (split == 0 || o.stopped(st)) break;
         for (const Link &l : next) st.form_factors += l.F < 0;
         h.cast(next, st);
         links = std::move(next);
