@@ -114,6 +114,14 @@ target_compile_definitions(test_normalmap_flipgreen PRIVATE RADIANT_PLUGIN_NAME=
 set_target_properties(test_ply_tangent90 test_normalmap_flipgreen PROPERTIES PREFIX "" SUFFIX ".so"
   CXX_VISIBILITY_PRESET hidden LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests/plugins/broken)
 set_target_properties(test_ply_tangent90 PROPERTIES OUTPUT_NAME ply_tangent90)
+# tabphase with its table mirrored (backward read as forward), for media-phases' !reject.
+radiant_test_plugin(test_tabphase_mirrored ${PROJECT_SOURCE_DIR}/plugins/phase/tabphase.cpp)
+target_link_libraries(test_tabphase_mirrored PRIVATE radiant::core)
+target_compile_definitions(test_tabphase_mirrored PRIVATE RADIANT_PLUGIN_NAME="tabphase_mirrored"
+  RADIANT_TEST_MIRROR_TABLE)
+set_target_properties(test_tabphase_mirrored PROPERTIES OUTPUT_NAME tabphase_mirrored PREFIX ""
+  SUFFIX ".so" CXX_VISIBILITY_PRESET hidden
+  LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests/plugins/broken)
 set_target_properties(test_normalmap_flipgreen PROPERTIES OUTPUT_NAME normalmap_flipgreen)
 # Broken variants of a photon integrator (integrators/photon/SOURCE.cpp with the shared photon
 # code and one definition) into tests/plugins/broken/NAME.so.

@@ -147,7 +147,10 @@ std::vector<CheckResult> check_phase_plugin(const std::string &name, const Plugi
             <medium type="homogeneous" name="interior"><phase type="{}">{}</phase></medium>
             </shape></scene>)",
         name, o.params)));
-    const PhaseFunction &phase = scene.shapes().at(0)->interior_medium()->phase_function();
+    return check_phase(scene.shapes().at(0)->interior_medium()->phase_function(), o);
+}
+
+std::vector<CheckResult> check_phase(const PhaseFunction &phase, const PluginCheckOptions &o) {
     std::vector<CheckResult> out;
     const std::vector<Vector3f> wis = {{0.6f, 0, 0.8f}, {0.3f, -0.5f, 0.8f}, {-1, 0.2f, -0.1f}};
     const double level = sidak(o.alpha, int(wis.size()));
@@ -160,8 +163,11 @@ std::vector<CheckResult> check_phase_plugin(const std::string &name, const Plugi
         MediumInteraction mi;
         mi.wi = normalize(wi);
         int bad = 0;
+        // The lobe-selecting sample (blendphase) runs through [0, 1) as a Weyl sequence.
+        double u1 = 0;
         auto sample = [&](Point2f u) -> std::optional<Vector3f> {
-            auto [wo, w, pdf] = phase.sample(ctx, mi, 0.5f, u);
+            u1 = std::fmod(u1 + 0.6180339887498949, 1.0);
+            auto [wo, w, pdf] = phase.sample(ctx, mi, float(u1), u);
             auto [value, pdf2] = phase.eval_pdf(ctx, mi, wo);
             if (!(pdf > 0)) return std::nullopt;
             if (!(std::abs(w - value / pdf) <= 2e-3f * std::max(1.f, w)) ||

@@ -14,6 +14,8 @@ std::vector<CheckResult> check_medium(const Medium &medium, const PluginCheckOpt
 /// Checks the medium plugin `name` with parameters `opts.params`, as the interior of a sphere.
 std::vector<CheckResult> check_medium_plugin(const std::string &name,
                                              const PluginCheckOptions &opts);
+/// Checks `phase` directly (the tests give it deliberately broken phase functions).
+std::vector<CheckResult> check_phase(const PhaseFunction &phase, const PluginCheckOptions &opts);
 /// Checks the phase function plugin `name` with parameters `opts.params`.
 std::vector<CheckResult> check_phase_plugin(const std::string &name,
                                             const PluginCheckOptions &opts);

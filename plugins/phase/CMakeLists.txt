@@ -1,2 +1,5 @@
 radiant_add_plugin(isotropic SOURCES isotropic.cpp)
 radiant_add_plugin(hg SOURCES hg.cpp)
+radiant_add_plugin(rayleigh SOURCES rayleigh.cpp)
+radiant_add_plugin(tabphase SOURCES tabphase.cpp)
+radiant_add_plugin(blendphase SOURCES blendphase.cpp)
