@@ -114,6 +114,14 @@ target_compile_definitions(test_normalmap_flipgreen PRIVATE RADIANT_PLUGIN_NAME=
 set_target_properties(test_ply_tangent90 test_normalmap_flipgreen PROPERTIES PREFIX "" SUFFIX ".so"
   CXX_VISIBILITY_PRESET hidden LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests/plugins/broken)
 set_target_properties(test_ply_tangent90 PROPERTIES OUTPUT_NAME ply_tangent90)
+# The volume texture looking up its volume 0.1 off along x, for texture-volume's !reject.
+radiant_test_plugin(test_volume_shifted ${PROJECT_SOURCE_DIR}/plugins/textures/volume_texture.cpp)
+target_link_libraries(test_volume_shifted PRIVATE radiant::core)
+target_compile_definitions(test_volume_shifted PRIVATE RADIANT_PLUGIN_NAME="volume_shifted"
+  RADIANT_TEST_SHIFT)
+set_target_properties(test_volume_shifted PROPERTIES OUTPUT_NAME volume_shifted PREFIX ""
+  SUFFIX ".so" CXX_VISIBILITY_PRESET hidden
+  LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests/plugins/broken)
 # tabphase with its table mirrored (backward read as forward), for media-phases' !reject.
 radiant_test_plugin(test_tabphase_mirrored ${PROJECT_SOURCE_DIR}/plugins/phase/tabphase.cpp)
 target_link_libraries(test_tabphase_mirrored PRIVATE radiant::core)

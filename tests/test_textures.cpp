@@ -8,6 +8,7 @@
 #include "radiant/plugin_registry.h"
 #include "radiant/scene.h"
 #include "radiant/texture.h"
+#include "radiant/volume.h"
 
 #include <gtest/gtest.h>
 
@@ -264,4 +265,42 @@ TEST(RawConstant, FloatsAndVectorsAsGiven) {
     EXPECT_EQ(f->eval_1(at_uv(0.1f, 0.2f)), -1.f);
     EXPECT_THROW(texture("rawconstant", {color("value", 0.5f)}), Error);
     EXPECT_THROW(texture("rawconstant", {}), Error);
+}
+
+TEST(VolumeTexture, ReadsTheVolumeAtTheSurfacePoint) {
+    // Mitsuba 3.9.1: the value of the nested volume at the point in world space, 0.75 without
+    // one; a number or colour becomes a constant volume.
+    SurfaceInteraction si = at_uv(0.3f, 0.7f);
+    si.p = {0.2f, 0.5f, 0.8f};
+    si.dp_du = {1, 0, 0}, si.dp_dv = {0, 1, 0};
+    EXPECT_EQ(texture("volume", {})->eval(si), Color(0.75f));
+    auto c = texture("volume", {{"volume", PropertyType::Color, Color(0.2f, 0.4f, 0.6f), {}}});
+    EXPECT_EQ(c->eval(si), Color(0.2f, 0.4f, 0.6f));
+    EXPECT_EQ(c->eval_1_grad(si).x, 0.f);
+    EXPECT_EQ(c->eval_1_grad(si).y, 0.f);
+
+    Properties grid("gridvolume", {});
+    grid.set({"filename",
+              PropertyType::String,
+              std::string(RADIANT_SOURCE_DIR) + "/scenes/volumes/colors.vol",
+              {}});
+    auto volume = std::static_pointer_cast<Volume>(
+        PluginRegistry::instance().create("gridvolume", PluginKind::Volume, grid));
+    Properties props("volume", {});
+    props.set_object("volume", volume, {});
+    auto t = std::static_pointer_cast<Texture>(
+        PluginRegistry::instance().create("volume", PluginKind::Texture, props));
+    // colors.vol's red channel grows along x, its green along y: so do the texture's values
+    // as the point moves, whatever uv says.
+    EXPECT_EQ(t->eval(si), volume->eval(si.p));
+    Vector2f g = t->eval_1_grad(si);
+    SurfaceInteraction right = si;
+    right.p.x += 0.2f;
+    EXPECT_GT(t->eval(right).r, t->eval(si).r);
+    EXPECT_NE(g.x, 0.f);
+    Color mean = t->mean(), max = *t->maximum();
+    for (int k = 0; k < 3; ++k) {
+        EXPECT_GT(mean[k], 0.1f);
+        EXPECT_LT(mean[k], max[k]);
+    }
 }

@@ -6,6 +6,9 @@
 scenes/volumes/smoke.vol   32^3, one channel: a smoke-like blob (three overlapping Gaussian
                            puffs carved by smooth value noise), largest value 1, which
                            scenes/validation/media-hetero.xml scales to its density.
+scenes/volumes/colors.vol  8^3, three channels in [0.1, 0.9]: a colour field (a gradient per
+                           axis bent by value noise), scenes/validation/texture-volume.xml's
+                           reflectance.
 tests/hard/volumes/zero.vol   4^3 zeros: a medium that is nowhere.
 tests/hard/volumes/dense.vol  4^3, values 1 to 2: with scale 1e4, a nearly opaque grid.
 tests/bad/data/*.vol          broken files that gridvolume must refuse (tests/bad/cases.txt):
@@ -68,8 +71,18 @@ def smoke(n=32):
     return density / density.max()
 
 
+def colors(n=8):
+    rng = np.random.default_rng(5)
+    c = (np.arange(n) + 0.5) / n
+    z, y, x = np.meshgrid(c, c, c, indexing="ij")
+    field = np.stack([x, y, 1 - z], axis=-1)
+    field = 0.7 * field + 0.3 * np.stack([value_noise(n, 2, rng) for _ in range(3)], axis=-1)
+    return 0.1 + 0.8 * np.clip(field, 0, 1)
+
+
 def main():
     write_vol(ROOT / "scenes/volumes/smoke.vol", smoke())
+    write_vol(ROOT / "scenes/volumes/colors.vol", colors())
     write_vol(ROOT / "tests/hard/volumes/zero.vol", np.zeros((4, 4, 4)))
     write_vol(ROOT / "tests/hard/volumes/dense.vol",
               1 + np.random.default_rng(3).random((4, 4, 4)))
