@@ -33,6 +33,15 @@ set_target_properties(test_throwing PROPERTIES OUTPUT_NAME throwing)
 set_target_properties(test_not_a_plugin test_throwing PROPERTIES PREFIX "" SUFFIX ".so"
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests/plugins/bad)
 
+# A variant of any plugin that needs only the core, compiled from SOURCE (relative to the
+# repository) with one definition into tests/plugins/FOLDER/NAME.so.
+function(radiant_plugin_variant source name define folder)
+  radiant_test_plugin(test_${name} ${PROJECT_SOURCE_DIR}/${source})
+  target_link_libraries(test_${name} PRIVATE radiant::core)
+  target_compile_definitions(test_${name} PRIVATE RADIANT_PLUGIN_NAME="${name}" ${define})
+  set_target_properties(test_${name} PROPERTIES OUTPUT_NAME ${name} PREFIX "" SUFFIX ".so"
+    CXX_VISIBILITY_PRESET hidden LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests/plugins/${folder})
+endfunction()
 # Variants of an integrator, compiled from integrators/INTEGRATOR/INTEGRATOR.cpp with one
 # definition into tests/plugins/FOLDER/NAME.so.
 function(radiant_integrator_variant integrator name define folder)
@@ -114,22 +123,10 @@ target_compile_definitions(test_normalmap_flipgreen PRIVATE RADIANT_PLUGIN_NAME=
 set_target_properties(test_ply_tangent90 test_normalmap_flipgreen PROPERTIES PREFIX "" SUFFIX ".so"
   CXX_VISIBILITY_PRESET hidden LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests/plugins/broken)
 set_target_properties(test_ply_tangent90 PROPERTIES OUTPUT_NAME ply_tangent90)
-# The volume texture looking up its volume 0.1 off along x, for texture-volume's !reject.
-radiant_test_plugin(test_volume_shifted ${PROJECT_SOURCE_DIR}/plugins/textures/volume_texture.cpp)
-target_link_libraries(test_volume_shifted PRIVATE radiant::core)
-target_compile_definitions(test_volume_shifted PRIVATE RADIANT_PLUGIN_NAME="volume_shifted"
-  RADIANT_TEST_SHIFT)
-set_target_properties(test_volume_shifted PROPERTIES OUTPUT_NAME volume_shifted PREFIX ""
-  SUFFIX ".so" CXX_VISIBILITY_PRESET hidden
-  LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests/plugins/broken)
-# tabphase with its table mirrored (backward read as forward), for media-phases' !reject.
-radiant_test_plugin(test_tabphase_mirrored ${PROJECT_SOURCE_DIR}/plugins/phase/tabphase.cpp)
-target_link_libraries(test_tabphase_mirrored PRIVATE radiant::core)
-target_compile_definitions(test_tabphase_mirrored PRIVATE RADIANT_PLUGIN_NAME="tabphase_mirrored"
-  RADIANT_TEST_MIRROR_TABLE)
-set_target_properties(test_tabphase_mirrored PROPERTIES OUTPUT_NAME tabphase_mirrored PREFIX ""
-  SUFFIX ".so" CXX_VISIBILITY_PRESET hidden
-  LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests/plugins/broken)
+# The volume texture looking up its volume 0.1 off along x, and tabphase with its table
+# mirrored (backward read as forward): texture-volume's and media-phases' !reject.
+radiant_plugin_variant(plugins/textures/volume_texture.cpp volume_shifted RADIANT_TEST_SHIFT broken)
+radiant_plugin_variant(plugins/phase/tabphase.cpp tabphase_mirrored RADIANT_TEST_MIRROR_TABLE broken)
 set_target_properties(test_normalmap_flipgreen PROPERTIES OUTPUT_NAME normalmap_flipgreen)
 # Broken variants of a photon integrator (integrators/photon/SOURCE.cpp with the shared photon
 # code and one definition) into tests/plugins/broken/NAME.so.
