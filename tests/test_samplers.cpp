@@ -117,6 +117,34 @@ TEST(Samplers, EveryDimensionIsStratified) {
         }
 }
 
+TEST(Samplers, OrthogonalArraysOfStrengthThreeStratifyEveryTriple) {
+    // Bush's OA(27, 3, 3, 3): any three of the first p = 3 dimensions fill the 3x3x3 grid one
+    // sample per cell, and each dimension alone its 27 strata, in every round; the build that
+    // reuses the first dimension puts all 27 samples on the grid's diagonal.
+    for (bool broken : {false, true}) {
+        if (broken) PluginRegistry::instance().set_search_path({RADIANT_TEST_PLUGINS "/broken"});
+        auto s = make(broken ? "orthogonal_reusedim" : "orthogonal", 27,
+                      R"(<integer name="strength" value="3"/>)");
+        for (uint32_t round = 0; round < 2; ++round) {
+            std::set<int> cells;
+            std::vector<float> dims[3];
+            for (uint32_t i = 0; i < 27; ++i) {
+                s->start(4, 7, round * 27 + i);
+                int cell = 0;
+                for (auto &dim : dims) {
+                    float u = s->next_1d();
+                    dim.push_back(u);
+                    cell = cell * 3 + std::min(int(u * 3), 2);
+                }
+                cells.insert(cell);
+            }
+            EXPECT_EQ(cells.size() == 27, !broken) << "round " << round;
+            for (auto &dim : dims) EXPECT_TRUE(one_per_stratum(dim, 27));
+        }
+    }
+    PluginRegistry::instance().set_search_path({});
+}
+
 TEST(Samplers, DimensionsAreIndependentAndAReusedDimensionFails) {
     // Pairs of draws over 2000 pixels of 16 samples: the two 1D draws, the x and the y of the
     // two 2D draws, and a 1D draw against a 2D one; eight tests, Šidák-corrected at 0.01.
@@ -206,12 +234,18 @@ TEST(Samplers, SampleCountsRoundUpAsMitsubasDo) {
     EXPECT_EQ(make("orthogonal", 16)->sample_count(), 25u);
     EXPECT_EQ(make("orthogonal", 49)->sample_count(), 49u);
     EXPECT_EQ(make("orthogonal", 1)->sample_count(), 4u);
-    try {
-        make("orthogonal", 27, R"(<integer name="strength" value="3"/>)");
-        ADD_FAILURE() << "orthogonal accepted strength 3";
-    } catch (const Error &e) {
-        EXPECT_NE(std::string(e.what()).find("not supported yet"), std::string::npos);
-    }
+    // Bush's arrays: sample_count up to the t-th power of a prime.
+    EXPECT_EQ(make("orthogonal", 27, R"(<integer name="strength" value="3"/>)")->sample_count(),
+              27u);
+    EXPECT_EQ(make("orthogonal", 10, R"(<integer name="strength" value="3"/>)")->sample_count(),
+              27u);
+    EXPECT_EQ(make("orthogonal", 16, R"(<integer name="strength" value="4"/>)")->sample_count(),
+              16u);
+    EXPECT_THROW(make("orthogonal", 16, R"(<integer name="strength" value="0"/>)"), Error);
+    EXPECT_THROW(make("orthogonal", 64, R"(<integer name="strength" value="25"/>)"), Error);
+    // 3^20 rows would exceed 2^24 samples a pixel.
+    EXPECT_THROW(make("orthogonal", (1u << 20) + 1, R"(<integer name="strength" value="20"/>)"),
+                 Error);
     // Mitsuba's ldsampler has no jitter: a scene that gives it one is refused.
     try {
         make("ldsampler", 16, R"(<boolean name="jitter" value="false"/>)");
