@@ -219,3 +219,192 @@ TEST(RadianceMeter, ReferenceSceneRejectsAMeterTwoDegreesOff) {
         R"(<vector name="direction" value="-0.44, -0.7, -4"/>)");
     EXPECT_FALSE(r.passed()) << r.summary();
 }
+
+namespace {
+
+/// The 1x1 render of `body` (a scene's contents) by `path` at `spp`: the mean of the red
+/// channel and four standard errors of it (from `moment`'s second moment).
+struct Reading {
+    double mean, tolerance;
+};
+Reading meter_value(const std::string &body, int spp) {
+    Scene scene(load_scene_string(test::in_scene(
+        R"(<integrator type="moment"><integrator type="path"/></integrator>)" + body)));
+    scene.sensor().sampler().set_sample_count(uint32_t(spp));
+    RenderOptions ro;
+    scene.integrator().preprocess(scene, ro);
+    scene.integrator().render(scene, ro);
+    Image img = scene.sensor().film().develop();
+    double mean = img.data[0], var = std::max(double(img.data[3]) - mean * mean, 0.0);
+    return {mean, 4 * std::sqrt(var / spp) + 1e-5 * mean};
+}
+
+const char *Film1x1 = R"(<film type="hdrfilm"><integer name="width" value="1"/>
+    <integer name="height" value="1"/><rfilter type="box"/></film>)";
+
+} // namespace
+
+TEST(Sensors, ASceneWithSeveralSensorsRendersTheOneAskedFor) {
+    // As Mitsuba's -s: sensors numbered from 0 in file order, those nested in shapes included.
+    std::string xml = test::in_scene(fmt::format(
+        R"(<sensor type="perspective"><film type="hdrfilm"><integer name="width" value="8"/>
+        <integer name="height" value="4"/></film></sensor>
+        <shape type="rectangle"><sensor type="irradiancemeter">{}</sensor></shape>
+        <sensor type="orthographic"><film type="hdrfilm"><integer name="width" value="6"/>
+        <integer name="height" value="4"/></film></sensor>)",
+        Film1x1));
+    for (auto [index, width, type] :
+         {std::tuple{0, 8, "perspective"}, std::tuple{1, 1, "irradiancemeter"},
+          std::tuple{2, 6, "orthographic"}}) {
+        ParserOptions opts;
+        opts.sensor = index;
+        SceneObjects objs = load_scene_string(xml, opts);
+        EXPECT_EQ(objs.sensors.size(), 3u);
+        EXPECT_EQ(objs.sensor->plugin_name(), type);
+        EXPECT_EQ(objs.sensor->film().width(), width);
+    }
+    ParserOptions opts;
+    opts.sensor = 3;
+    try {
+        load_scene_string(xml, opts);
+        ADD_FAILURE() << "sensor 3 of 3 was accepted";
+    } catch (const Error &e) {
+        EXPECT_NE(std::string(e.what()).find("the scene has 3"), std::string::npos) << e.what();
+    }
+}
+
+TEST(IrradianceMeter, MeasuresPiTimesTheRadianceOfAUniformSky) {
+    // Irradiance under a sky of radiance 0.5 is pi 0.5 at every point facing it, and every
+    // sample of the meter is exactly that (a meter without its weight pi would read 0.5).
+    Reading e = meter_value(
+        fmt::format(R"(<emitter type="constant"><rgb name="radiance" value="0.5"/></emitter>
+        <shape type="disk"><sensor type="irradiancemeter">{}</sensor></shape>)",
+                    Film1x1),
+        64);
+    EXPECT_NEAR(e.mean, Pi * 0.5, 1e-5);
+    // A black wall (200 x 200) in the plane x = 1, at the disk's edge, hides the directions
+    // with x > 0 from every point of the disk: half the cosine-weighted sky. Each sample reads
+    // 0 or pi.
+    // A meter that drew its directions uniformly over the hemisphere would still read half,
+    // which is why the open sky above is the check of the cosine weighting.
+    Reading half = meter_value(
+        fmt::format(R"(<emitter type="constant"><rgb name="radiance" value="0.5"/></emitter>
+        <shape type="rectangle"><transform name="to_world"><scale value="100"/>
+            <rotate y="1" angle="90"/><translate x="1.0001"/></transform><bsdf type="diffuse"><rgb name="reflectance" value="0"/></bsdf></shape>
+        <shape type="disk"><sensor type="irradiancemeter">{}</sensor></shape>)",
+                    Film1x1),
+        4096);
+    EXPECT_NEAR(half.mean, 0.5 * e.mean, half.tolerance);
+    EXPECT_LT(half.tolerance, 0.1 * half.mean) << "too few samples to tell";
+    try {
+        meter_value(fmt::format(R"(<sensor type="irradiancemeter">{}</sensor>)", Film1x1), 1);
+        ADD_FAILURE() << "a meter outside a shape was accepted";
+    } catch (const Error &err) {
+        EXPECT_NE(std::string(err.what()).find("must be nested in a <shape>"), std::string::npos);
+    }
+}
+
+TEST(Distant, RadianceLeavingATargetAlongADirection) {
+    // A 2x2 diffuse square (reflectance 0.5) under a sky of radiance 1 sends 0.5 everywhere.
+    // Aimed at a point or at the square itself (a nested target shape), every sample reads
+    // 0.5; without a target the rays cover the cross section of the scene's bounding sphere
+    // (radius sqrt 2), of which the square covers 4 / (2 pi): 0.5 there, the sky's 1 elsewhere.
+    const std::string scene = R"(<emitter type="constant"/>
+        <shape type="rectangle"><bsdf type="diffuse"><rgb name="reflectance" value="0.5"/></bsdf></shape>)";
+    auto distant = [&](const std::string &params, double expected) {
+        Reading r = meter_value(scene + fmt::format(R"(<sensor type="distant">
+            <vector name="direction" value="0, 0, -1"/>{}{}</sensor>)",
+                                                    params, Film1x1),
+                                16384);
+        EXPECT_NEAR(r.mean, expected, r.tolerance) << params;
+        EXPECT_LT(r.tolerance, 0.02 * expected) << "too few samples to tell";
+    };
+    distant(R"(<point name="target" value="0.3, -0.2, 0"/>)", 0.5);
+    distant(R"(<shape type="rectangle" name="target"/>)", 0.5);
+    const double share = 4 / (2 * Pi);
+    distant("", 0.5 * share + (1 - share));
+    EXPECT_NE(error(R"(<sensor type="distant">)").find("the film must be 1x1"), std::string::npos);
+}
+
+namespace {
+
+/// Mean and standard error of the red channel over columns [x0, x1) of a moment render at
+/// 256 spp.
+std::pair<double, double> half_mean(const Image &img, int x0, int x1) {
+    double sum = 0, var = 0;
+    int n = 0;
+    const double spp = 256;
+    for (int y = 0; y < img.height; ++y)
+        for (int x = x0; x < x1; ++x, ++n) {
+            const float *p = img.pixel(x, y);
+            sum += p[0];
+            var += std::max(double(p[3]) - double(p[0]) * p[0], 0.0) / spp;
+        }
+    return {sum / n, std::sqrt(var) / n};
+}
+
+std::string batch_scene(const std::string &integrator, int width) {
+    return test::in_scene(fmt::format(
+        R"(<integrator type="moment"><integrator type="{}"/></integrator>
+        <emitter type="point"><point name="position" value="0, 3, 3"/><rgb name="intensity" value="20"/></emitter>
+        <shape type="sphere"><bsdf type="diffuse"/></shape>
+        <shape type="rectangle"><transform name="to_world"><scale value="4"/><rotate x="1" angle="-90"/>
+            <translate y="-1"/></transform><bsdf type="diffuse"/></shape>
+        <sensor type="batch">
+            <sensor type="perspective"><float name="fov" value="50"/><transform name="to_world">
+                <lookat origin="0, 1, 5" target="0, 0, 0" up="0, 1, 0"/></transform></sensor>
+            <sensor type="perspective"><float name="fov" value="50"/><transform name="to_world">
+                <lookat origin="4, 1, 3" target="0, 0, 0" up="0, 1, 0"/></transform></sensor>
+            <film type="hdrfilm"><integer name="width" value="{}"/><integer name="height" value="12"/>
+                <rfilter type="box"/></film>
+            <sampler type="independent"><integer name="sample_count" value="256"/></sampler>
+        </sensor>)",
+        integrator, width));
+}
+
+Image render_xml(const std::string &xml) {
+    Scene scene(load_scene_string(xml));
+    RenderOptions ro;
+    scene.integrator().preprocess(scene, ro);
+    scene.integrator().render(scene, ro);
+    return scene.sensor().film().develop();
+}
+
+} // namespace
+
+TEST(Batch, SensorsSideBySideAsEachAloneAndForTheLightTracer) {
+    // The batch's left slice is its first sensor alone at 12x12, bit for bit (the same pixels,
+    // samples and rays); the right slice is the second sensor's image (other pixel indices, so
+    // other random numbers: equal within noise). The light tracer, which reaches the slices
+    // through sample_direction, renders the same two images.
+    std::string xml = batch_scene("path", 24);
+    Image batch = render_xml(xml);
+    const std::string second =
+        R"(<sensor type="perspective"><float name="fov" value="50"/><transform name="to_world">
+                <lookat origin="4, 1, 3" target="0, 0, 0" up="0, 1, 0"/></transform></sensor>)";
+    std::string alone_xml = batch_scene("path", 12);
+    // The first sensor alone: the batch with only it and a 12-pixel film.
+    alone_xml.replace(alone_xml.find(second), second.size(), "");
+    Image first_alone = render_xml(alone_xml);
+    bool same = true;
+    for (int y = 0; y < 12; ++y)
+        for (int x = 0; x < 12; ++x)
+            for (int k = 0; k < 3; ++k) same &= batch.pixel(x, y)[k] == first_alone.pixel(x, y)[k];
+    EXPECT_TRUE(same) << "the left slice differs from the first sensor alone";
+    Image traced = render_xml(batch_scene("ptracer", 24));
+    for (auto [x0, x1] : {std::pair{0, 12}, std::pair{12, 24}}) {
+        auto [a, sa] = half_mean(batch, x0, x1);
+        auto [b, sb] = half_mean(traced, x0, x1);
+        EXPECT_NEAR(a, b, 4 * std::hypot(sa, sb)) << "slice from " << x0;
+        EXPECT_GT(a, 0.01) << "slice from " << x0 << " must be lit";
+    }
+    // The two slices see different things.
+    EXPECT_GT(std::abs(half_mean(batch, 0, 12).first - half_mean(batch, 12, 24).first),
+              4 * std::hypot(half_mean(batch, 0, 12).second, half_mean(batch, 12, 24).second));
+    try {
+        render_xml(batch_scene("path", 25));
+        ADD_FAILURE() << "a film 25 wide was accepted for two sensors";
+    } catch (const Error &e) {
+        EXPECT_NE(std::string(e.what()).find("must be a multiple"), std::string::npos);
+    }
+}

@@ -47,6 +47,8 @@ int main(int argc, char **argv) {
     render->add_option("--spp", ra.parser.spp, "Samples per pixel (overrides the scene)");
     render->add_option("--threads", ra.threads, "Worker threads (default: all cores)");
     render->add_option("--seed", ra.parser.seed, "Sampler seed (overrides the scene)");
+    render->add_option("--sensor", ra.parser.sensor,
+                       "Which of the scene's sensors renders, from 0 in file order (default 0)");
     render->add_option("--integrator", ra.parser.integrator, "Integrator plugin to use instead");
     render->add_flag("--lenient", lenient, "Unknown scene parameters warn instead of failing");
     render->add_flag("-q,--quiet", ra.quiet, "No progress or information on stderr");

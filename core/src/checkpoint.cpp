@@ -63,6 +63,7 @@ CheckpointKey checkpoint_key(const std::vector<fs::path> &inputs, const ParserOp
     for (size_t i = 1; i < inputs.size(); ++i) key.inputs = hash_file(inputs[i], rest);
     for (const auto &[name, value] : opts.defines) params.add(name), params.add(value);
     params.add(opts.integrator);
+    params.add(&opts.sensor, sizeof opts.sensor);
     key.parameters = params.h;
     key.seed = seed;
     return key;
@@ -123,7 +124,7 @@ RenderState read_checkpoint(const fs::path &path, const CheckpointKey &key) {
     if (saved.inputs != key.inputs)
         throw refuse("a file the scene names (an include, mesh or texture) has changed");
     if (saved.parameters != key.parameters)
-        throw refuse("it was saved with other parameters (-D or --integrator)");
+        throw refuse("it was saved with other parameters (-D, --integrator or --sensor)");
     if (saved.seed != key.seed)
         throw refuse(fmt::format("it was saved with seed {}, this render has seed {}", saved.seed,
                                  key.seed));

@@ -303,12 +303,11 @@ private:
             m_scene.integrator = std::static_pointer_cast<Integrator>(obj);
             break;
         case PluginKind::Sensor:
-            if (m_scene.sensor)
-                throw Error("more than one <sensor> is not supported yet", f.loc(n));
-            m_scene.sensor = std::static_pointer_cast<Sensor>(obj);
+            m_scene.sensors.push_back(std::static_pointer_cast<Sensor>(obj));
             break;
         case PluginKind::Shape: {
             auto shape = std::static_pointer_cast<Shape>(obj);
+            if (shape->sensor()) m_scene.sensors.push_back(shape->sensor());
             // A shapegroup only shows through instances that <ref> it.
             if (!shape->group_shapes()) m_scene.shapes.push_back(shape);
             break;
@@ -358,9 +357,15 @@ private:
             m_scene.integrator = std::static_pointer_cast<Integrator>(
                 reg.create(type, PluginKind::Integrator, Properties(type, loc)));
         }
-        if (!m_scene.sensor)
-            m_scene.sensor = std::static_pointer_cast<Sensor>(
-                reg.create("perspective", PluginKind::Sensor, Properties("perspective", loc)));
+        if (m_scene.sensors.empty())
+            m_scene.sensors.push_back(std::static_pointer_cast<Sensor>(
+                reg.create("perspective", PluginKind::Sensor, Properties("perspective", loc))));
+        if (m_opts.sensor < 0 || size_t(m_opts.sensor) >= m_scene.sensors.size())
+            throw Error(fmt::format("sensor {} was asked for, but the scene has {} (numbered from "
+                                    "0 in file order)",
+                                    m_opts.sensor, m_scene.sensors.size()),
+                        loc);
+        m_scene.sensor = m_scene.sensors[size_t(m_opts.sensor)];
         // Every scene passes here with its final integrator: one that ignores BSSRDFs would
         // render the material as its bare boundary (a clear dielectric) without a word.
         if (m_subsurface && !m_scene.integrator->supports_subsurface())

@@ -190,6 +190,9 @@ Scene::Scene(SceneObjects objects) : m_obj(std::move(objects)), m_embree(new Emb
         m_sphere = {m_bbox.center(), std::max(norm(m_bbox.hi - m_bbox.lo) * 0.5f, 1e-3f)};
 
     for (const auto &shape : m_obj.shapes)
+        if (shape->sensor()) shape->sensor()->set_shape(shape.get());
+    m_obj.sensor->set_scene(*this);
+    for (const auto &shape : m_obj.shapes)
         if (Emitter *em = shape->emitter()) {
             em->set_shape(shape.get());
             m_obj.emitters.push_back(std::shared_ptr<Emitter>(shape, em));

@@ -2,6 +2,7 @@
 #include "radiant/bsdf.h"
 #include "radiant/error.h"
 #include "radiant/medium.h"
+#include "radiant/sensor.h"
 
 namespace radiant {
 
@@ -13,6 +14,10 @@ Shape::Shape(const Properties &props) {
     for (auto &obj : props.take_objects(PluginKind::Emitter)) {
         if (m_emitter) throw props.error("", "a shape takes at most one <emitter>");
         m_emitter = std::static_pointer_cast<Emitter>(obj);
+    }
+    for (auto &obj : props.take_objects(PluginKind::Sensor)) {
+        if (m_sensor) throw props.error("", "a shape takes at most one <sensor>");
+        m_sensor = std::static_pointer_cast<Sensor>(obj);
     }
     for (auto &[name, obj] : props.take_named_objects(PluginKind::Medium)) {
         if (name != "interior" && name != "exterior")

@@ -21,7 +21,7 @@ public:
     explicit Orthogonal(const Properties &props) : PatternSampler(props) {
         int64_t strength = props.get_int("strength", 2);
         if (strength < 1 || strength > 24)
-            throw props.error("strength", "orthogonal: strength must be in [1, 24]");
+            throw props.error("strength", "strength must be in [1, 24]");
         m_strength = uint32_t(strength);
         for (m_p = 2;; ++m_p) {
             if (!is_prime(m_p)) continue;
@@ -29,7 +29,7 @@ public:
             for (uint32_t k = 0; k < m_strength; ++k) n *= m_p;
             if (n > (uint64_t(1) << 24))
                 throw props.error("sample_count",
-                                  fmt::format("orthogonal: an array of strength {} with at "
+                                  fmt::format("an array of strength {} with at "
                                               "least {} rows exceeds 2^24 samples a pixel",
                                               m_strength, m_sample_count));
             if (n >= m_sample_count) {

@@ -16,13 +16,18 @@ public:
         if (!(m_near >= 0) || !(m_far > m_near))
             throw props.error("near_clip", "need 0 <= near_clip < far_clip");
         props.ignore({"srf"});
-        m_aspect = float(m_film->width()) / float(m_film->height());
+        set_film_aspect(m_film->width(), m_film->height());
         Vector3f axis = m_to_world.apply_vector({0, 0, 1});
         m_z_scale = norm(axis);
         if (!(m_z_scale > 0)) throw props.error("to_world", "to_world flattens the view axis");
         m_dir = axis / m_z_scale;
+        if (!(norm(m_to_world.column(0)) * norm(m_to_world.column(1)) > 0))
+            throw props.error("to_world", "to_world flattens the sensor plane");
+    }
+
+    void set_film_aspect(int width, int height) override {
+        m_aspect = float(width) / float(height);
         m_area = 4 / m_aspect * norm(m_to_world.column(0)) * norm(m_to_world.column(1));
-        if (!(m_area > 0)) throw props.error("to_world", "to_world flattens the sensor plane");
     }
 
     SensorRaySample sample_ray(Point2f pos, Point2f) const override {

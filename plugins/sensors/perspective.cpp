@@ -19,8 +19,13 @@ public:
             throw props.error("near_clip", "need 0 < near_clip < far_clip");
         props.ignore({"srf"});
         props.unsupported({"principal_point_offset_x", "principal_point_offset_y"});
-        m_tan = read_fov(props, float(m_film->width()), float(m_film->height()));
+        m_fov = read_field_of_view(props);
+        set_film_aspect(m_film->width(), m_film->height());
         m_origin = m_to_world.apply_point({0, 0, 0});
+    }
+
+    void set_film_aspect(int width, int height) override {
+        m_tan = m_fov.tangents(float(width), float(height));
     }
 
     SensorRaySample sample_ray(Point2f pos, Point2f) const override {
@@ -52,6 +57,7 @@ private:
     Transform m_to_world;
     Point3f m_origin;
     float m_near, m_far;
+    FieldOfView m_fov;
     FovTangents m_tan;
 };
 

@@ -12,13 +12,13 @@ class RadianceMeter final : public Sensor {
 public:
     explicit RadianceMeter(const Properties &props) : Sensor(props) {
         if (m_film->width() != 1 || m_film->height() != 1)
-            throw props.error("", "radiancemeter: the film must be 1x1 pixels (as in Mitsuba)");
+            throw props.error("", "the film must be 1x1 pixels (as in Mitsuba)");
         bool origin = props.has("origin"), direction = props.has("direction");
         if (origin != direction)
             throw props.error(origin ? "origin" : "direction",
-                              "radiancemeter: give both origin and direction, or to_world");
+                              "give both origin and direction, or to_world");
         if (origin && props.has("to_world"))
-            throw props.error("to_world", "radiancemeter: give origin and direction or to_world, "
+            throw props.error("to_world", "give origin and direction or to_world, "
                                           "not both");
         props.ignore({"srf"});
         if (origin) {

@@ -33,7 +33,12 @@ public:
         if (!(m_focus > 0)) throw props.error("focus_distance", "must be positive");
         require_rigid(props, m_to_world);
         props.ignore({"srf"});
-        m_tan = read_fov(props, float(m_film->width()), float(m_film->height()));
+        m_fov = read_field_of_view(props);
+        set_film_aspect(m_film->width(), m_film->height());
+    }
+
+    void set_film_aspect(int width, int height) override {
+        m_tan = m_fov.tangents(float(width), float(height));
     }
 
     SensorRaySample sample_ray(Point2f pos, Point2f aperture) const override {
@@ -74,6 +79,7 @@ public:
 private:
     Transform m_to_world;
     float m_near, m_far, m_radius, m_focus;
+    FieldOfView m_fov;
     FovTangents m_tan;
 };
 

@@ -115,12 +115,13 @@ def _locate(message, where):
 
 
 def render(scene, spp=None, seed=0, threads=0, integrator=None, time=None, target_error=None,
-           progress=None):
+           progress=None, sensor=0):
     """Renders ``scene`` and returns its developed film as an Image.
 
     ``spp`` and ``seed`` replace the sampler's for this render (``--spp``, ``--seed``),
     ``integrator`` (a plugin name) the scene's integrator, keeping the parameters the new one
-    reads (``--integrator``). ``threads`` 0 uses every core. ``progress(fraction)`` is called on
+    reads (``--integrator``). ``sensor`` picks which of the scene's sensors renders, from 0 in
+    file order (``--sensor``, as ``mi.render(scene, sensor=i)``). ``threads`` 0 uses every core. ``progress(fraction)`` is called on
     this thread as the render goes; returning False stops it and returns the image so far
     (metadata ``radiant:interrupted`` is then "true"). Ctrl-C raises KeyboardInterrupt within a
     second and discards the image. The GIL is released while radiant's threads render.
@@ -130,13 +131,14 @@ def render(scene, spp=None, seed=0, threads=0, integrator=None, time=None, targe
     spp = 0 if spp is None else _int(spp, "render: spp", 1)
     seed = _int(seed, "render: seed", 0)
     threads = _int(threads, "render: threads", 0)
+    sensor = _int(sensor, "render: sensor", 0)
     if integrator is None:
         integrator = ""
     elif not isinstance(integrator, str) or not integrator:
         raise TypeError(f"render: integrator must be a plugin name, got {integrator!r}")
     if progress is not None and not callable(progress):
         raise TypeError(f"render: progress must be callable, got {type(progress).__name__}")
-    return _radiant.render(scene, spp, seed, threads, integrator,
+    return _radiant.render(scene, spp, seed, threads, integrator, sensor,
                            _number(time, "render: time"),
                            _number(target_error, "render: target_error"), progress)
 

@@ -47,32 +47,35 @@ class PyScene {
 public:
     explicit PyScene(SceneSource src) : m_src(std::move(src)) { get(""); }
 
-    /// The scene as loaded with `integrator` replacing its own ("": its own), loaded once.
-    Scene &get(const std::string &integrator) {
-        std::unique_ptr<Scene> &scene = m_scenes[integrator];
+    /// The scene as loaded with `integrator` replacing its own ("": its own) and rendering
+    /// its sensor number `sensor`, loaded once.
+    Scene &get(const std::string &integrator, int64_t sensor = 0) {
+        const auto key = std::pair(integrator, sensor);
+        std::unique_ptr<Scene> &scene = m_scenes[key];
         if (!scene) {
             ParserOptions opts = m_src.opts;
             opts.integrator = integrator;
+            opts.sensor = sensor;
             try {
                 scene = std::make_unique<Scene>(
                     m_src.file.empty()
                         ? load_scene_string(m_src.xml, opts, m_src.name, m_src.base_dir)
                         : load_scene_file(m_src.file, opts));
             } catch (const Error &e) {
-                m_scenes.erase(integrator);
+                m_scenes.erase(key);
                 throw SceneLoadError(e.what());
             }
         }
         return *scene;
     }
-    const Scene &own() const { return *m_scenes.at(""); }
+    const Scene &own() const { return *m_scenes.at({"", 0}); }
     const SceneSource &source() const { return m_src; }
     /// A scene's sampler and film serve one render at a time.
     std::mutex busy;
 
 private:
     SceneSource m_src;
-    std::map<std::string, std::unique_ptr<Scene>> m_scenes;
+    std::map<std::pair<std::string, int64_t>, std::unique_ptr<Scene>> m_scenes;
 };
 
 /// Sample count and seed put back after a render, which sets them on the scene's sampler.
@@ -143,8 +146,9 @@ bool run_interruptible(const Work &work, const py::object &progress) {
 }
 
 std::shared_ptr<Image> render(PyScene &ps, uint32_t spp, uint64_t seed, int threads,
-                              const std::string &integrator, std::optional<double> time,
-                              std::optional<double> target_error, const py::object &progress) {
+                              const std::string &integrator, int64_t sensor,
+                              std::optional<double> time, std::optional<double> target_error,
+                              const py::object &progress) {
     std::unique_lock lock(ps.busy, std::defer_lock);
     {
         py::gil_scoped_release release;
@@ -153,7 +157,7 @@ std::shared_ptr<Image> render(PyScene &ps, uint32_t spp, uint64_t seed, int thre
     Scene *scene;
     {
         py::gil_scoped_release release;
-        scene = &ps.get(integrator);
+        scene = &ps.get(integrator, sensor);
     }
     SamplerRestore restore{scene->sensor().sampler()};
     if (spp > 0) scene->sensor().sampler().set_sample_count(spp);
@@ -354,7 +358,8 @@ PYBIND11_MODULE(_radiant, m) {
         .def("_png", &png_bytes, py::arg("view"));
 
     m.def("render", &render, py::arg("scene"), py::arg("spp"), py::arg("seed"), py::arg("threads"),
-          py::arg("integrator"), py::arg("time"), py::arg("target_error"), py::arg("progress"));
+          py::arg("integrator"), py::arg("sensor"), py::arg("time"), py::arg("target_error"),
+          py::arg("progress"));
     m.def(
         "write",
         [](const std::string &file, const Image &img, const std::string &view) {

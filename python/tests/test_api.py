@@ -25,6 +25,18 @@ def test_load_string(source):
     assert (s.width, s.height) == (16, 4)
 
 
+def test_render_another_sensor():
+    film = ('<film type="hdrfilm"><integer name="width" value="{}"/>'
+            '<integer name="height" value="4"/></film>')
+    s = radiant.load_string('<scene version="3.0.0"><emitter type="constant"/>'
+                            f'<sensor type="perspective">{film.format(8)}</sensor>'
+                            f'<sensor type="orthographic">{film.format(6)}</sensor></scene>')
+    assert radiant.render(s, spp=1).width == 8
+    assert radiant.render(s, spp=1, sensor=1).width == 6
+    with pytest.raises(radiant.SceneError, match="the scene has 2"):
+        radiant.render(s, spp=1, sensor=2)
+
+
 def test_render_image(small):
     img = radiant.render(small, spp=2, seed=5, threads=1)
     assert img.channels == ["R", "G", "B"] and img.shape == (32, 32, 3)

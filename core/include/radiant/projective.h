@@ -17,42 +17,61 @@ struct FovTangents {
     float x = 0, y = 0;
 };
 
-inline FovTangents read_fov(const Properties &props, float w, float h) {
-    std::string axis = props.get_string("fov_axis", "x");
-    float fov;
+/// A field of view as a scene gives it: the tangent of half the angle and the axis it is
+/// measured along, which makes the tangents of any film's aspect.
+struct FieldOfView {
+    float tan_half = 0;
+    /// "x", "y", "diagonal", "smaller" or "larger".
+    std::string axis = "x";
+    /// The half-extents for a w x h film.
+    FovTangents tangents(float w, float h) const {
+        std::string_view along = axis;
+        if (along == "smaller")
+            along = w <= h ? "x" : "y";
+        else if (along == "larger")
+            along = w >= h ? "x" : "y";
+        FovTangents r;
+        if (along == "x") {
+            r.x = tan_half, r.y = tan_half * h / w;
+        } else if (along == "y") {
+            r.y = tan_half, r.x = tan_half * w / h;
+        } else {
+            float d = std::sqrt(w * w + h * h);
+            r.x = tan_half * w / d, r.y = tan_half * h / d;
+        }
+        return r;
+    }
+};
+
+inline FieldOfView read_field_of_view(const Properties &props) {
+    FieldOfView fov;
+    fov.axis = props.get_string("fov_axis", "x");
+    float degrees_fov;
     if (props.has("fov")) {
         if (props.has("focal_length"))
             throw props.error("focal_length", "give either fov or focal_length, not both");
-        fov = props.get_float("fov");
+        degrees_fov = props.get_float("fov");
     } else {
         // 35 mm film equivalent, measured along the diagonal as Mitsuba does.
         std::string fl = props.get_string("focal_length", "50mm");
         float f = std::strtof(fl.c_str(), nullptr);
         if (!(f > 0)) throw props.error("focal_length", "focal_length must be like '50mm'");
-        fov = degrees(2 * std::atan(std::sqrt(36.f * 36.f + 24.f * 24.f) / (2 * f)));
-        axis = "diagonal";
+        degrees_fov = degrees(2 * std::atan(std::sqrt(36.f * 36.f + 24.f * 24.f) / (2 * f)));
+        fov.axis = "diagonal";
     }
-    if (!(fov > 0 && fov < 180)) throw props.error("fov", "fov must be in (0, 180) degrees");
-    float t = std::tan(radians(fov) / 2);
-    // A view, not an assignment to `axis`: GCC 12 warns falsely (-Wrestrict) about that.
-    std::string_view along = axis;
-    if (axis == "smaller")
-        along = w <= h ? "x" : "y";
-    else if (axis == "larger")
-        along = w >= h ? "x" : "y";
-    FovTangents r;
-    if (along == "x")
-        r.x = t, r.y = t * h / w;
-    else if (along == "y")
-        r.y = t, r.x = t * w / h;
-    else if (along == "diagonal") {
-        float d = std::sqrt(w * w + h * h);
-        r.x = t * w / d, r.y = t * h / d;
-    } else
+    if (!(degrees_fov > 0 && degrees_fov < 180))
+        throw props.error("fov", "fov must be in (0, 180) degrees");
+    if (fov.axis != "x" && fov.axis != "y" && fov.axis != "diagonal" && fov.axis != "smaller" &&
+        fov.axis != "larger")
         throw props.error("fov_axis", fmt::format("fov_axis '{}' is not one of x, y, diagonal, "
                                                   "smaller, larger",
-                                                  axis));
-    return r;
+                                                  fov.axis));
+    fov.tan_half = std::tan(radians(degrees_fov) / 2);
+    return fov;
+}
+
+inline FovTangents read_fov(const Properties &props, float w, float h) {
+    return read_field_of_view(props).tangents(w, h);
 }
 
 /// Refuses a to_world that scales or shears (a reflection is fine), as Mitsuba's perspective

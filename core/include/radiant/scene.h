@@ -17,7 +17,10 @@ namespace radiant {
 /// The objects a scene file declares, before acceleration structures exist.
 struct SceneObjects {
     std::shared_ptr<Integrator> integrator;
+    /// The sensor that renders: one of `sensors`, or set alone.
     std::shared_ptr<Sensor> sensor;
+    /// Every sensor of the scene file in file order, those nested in shapes included.
+    std::vector<std::shared_ptr<Sensor>> sensors;
     std::vector<std::shared_ptr<Shape>> shapes;
     std::vector<std::shared_ptr<Emitter>> emitters;
 };

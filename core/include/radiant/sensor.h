@@ -14,6 +14,8 @@
 namespace radiant {
 
 class Medium;
+class Scene;
+class Shape;
 
 /// A point of the sensor seen from a scene point (light tracing connects each vertex of a
 /// light path to the sensor through it).
@@ -67,6 +69,17 @@ public:
                                                            Point2f u) const {
         return {{}, {}};
     }
+
+    /// The shape a sensor is nested in (`irradiancemeter`), given by the scene loader before
+    /// `set_scene`; not called for sensors at the top of the file.
+    virtual void set_shape(const Shape *shape) {}
+    /// Re-derives the projection for a film of `width` x `height` pixels: a `batch` sensor
+    /// renders each of its sensors into a slice of its own film, a size their own films do not
+    /// have. Sensors whose rays do not depend on the film's aspect ignore it (the default).
+    virtual void set_film_aspect(int width, int height) {}
+    /// Called once the scene is built, before rendering (`distant` reads its bounds); a sensor
+    /// that cannot work in the scene (an irradiancemeter outside a shape) throws here.
+    virtual void set_scene(const Scene &scene) {}
 
     /// The render target, which integrators write through a const sensor.
     Film &film() const { return *m_film; }

@@ -13,6 +13,8 @@
 
 namespace radiant {
 
+class Sensor;
+
 class BSDF;
 class Mesh;
 class Medium;
@@ -90,6 +92,8 @@ public:
     const BSDF *bsdf() const { return m_bsdf.get(); }
     const Emitter *emitter() const { return m_emitter.get(); }
     Emitter *emitter() { return m_emitter.get(); }
+    /// The sensor nested in the shape (`irradiancemeter`), or null.
+    const std::shared_ptr<Sensor> &sensor() const { return m_sensor; }
     /// The media inside and outside the shape (null: none, vacuum).
     const Medium *interior_medium() const { return m_interior.get(); }
     const Medium *exterior_medium() const { return m_exterior.get(); }
@@ -99,6 +103,7 @@ public:
 private:
     std::shared_ptr<BSDF> m_bsdf;
     std::shared_ptr<Emitter> m_emitter;
+    std::shared_ptr<Sensor> m_sensor;
     std::shared_ptr<Medium> m_interior, m_exterior;
 };
 

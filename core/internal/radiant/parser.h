@@ -19,6 +19,8 @@ struct ParserOptions {
     /// Replaces the sampler's sample_count (--spp) and seed (--seed) when set.
     int64_t spp = -1;
     int64_t seed = -1;
+    /// Which of the scene's sensors renders, in file order (--sensor, Mitsuba's -s).
+    int64_t sensor = 0;
 };
 
 /// Parses `file` and creates every object it declares. Errors carry file:line:col. `inputs`,
