@@ -127,6 +127,15 @@ set_target_properties(test_ply_tangent90 PROPERTIES OUTPUT_NAME ply_tangent90)
 # mirrored (backward read as forward): texture-volume's and media-phases' !reject.
 radiant_plugin_variant(plugins/textures/volume_texture.cpp volume_shifted RADIANT_TEST_SHIFT broken)
 radiant_plugin_variant(plugins/phase/tabphase.cpp tabphase_mirrored RADIANT_TEST_MIRROR_TABLE broken)
+# sdfgrid shading with its gradient where smooth normals are asked for: sdfgrid's !reject.
+radiant_test_plugin(test_sdfgrid_analytic ${PROJECT_SOURCE_DIR}/plugins/shapes/sdfgrid.cpp
+  ${PROJECT_SOURCE_DIR}/plugins/volumes/vol_file.cpp)
+target_link_libraries(test_sdfgrid_analytic PRIVATE radiant::core)
+target_compile_definitions(test_sdfgrid_analytic PRIVATE RADIANT_PLUGIN_NAME="sdfgrid_analytic"
+  RADIANT_TEST_ANALYTIC_NORMALS)
+set_target_properties(test_sdfgrid_analytic PROPERTIES OUTPUT_NAME sdfgrid_analytic PREFIX ""
+  SUFFIX ".so" CXX_VISIBILITY_PRESET hidden
+  LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests/plugins/broken)
 set_target_properties(test_normalmap_flipgreen PROPERTIES OUTPUT_NAME normalmap_flipgreen)
 # Broken variants of a photon integrator (integrators/photon/SOURCE.cpp with the shared photon
 # code and one definition) into tests/plugins/broken/NAME.so.

@@ -8,6 +8,7 @@
 
 #include <cstring>
 #include <fstream>
+#include <random>
 
 using namespace radiant;
 
@@ -177,4 +178,81 @@ TEST(Shapes, TangentsAreTheDerivativesOfPositionInUv) {
             EXPECT_LT(norm(predicted - actual), 0.02f * norm(actual)) << type;
         }
     }
+}
+
+TEST(SDFGrid, ASphereSampledOnAGridIsHitAsTheSphere) {
+    // tests/data/sphere-sdf.vol: the distance to a sphere of radius 0.35 at the unit cube's
+    // centre on a 16^3 grid, placed by to_world as a sphere of radius r = 0.7 at the origin
+    // (grid spacing h = 2 / 15). Trilinear interpolation errs by at most h^2 / 8 times the sum
+    // of the second derivatives along the axes, which for a distance to a sphere is 2 / r: the
+    // zero set lies within h^2 / (4 r) of the sphere, and a ray aimed within 0.6 of the centre
+    // meets it at a cosine of at least sqrt(1 - (0.6 / r)^2), which scales that along the ray.
+    // The gradient errs by about h / (2 r) per axis: the normals lie within sqrt(3) h / (2 r)
+    // radians of radial. No ray may be lost between voxels, and the smooth shading normals
+    // must be closer to radial than the gradient.
+    const double h = 2.0 / 15, r = 0.7, cos_min = std::sqrt(1 - (0.6 / r) * (0.6 / r));
+    const double max_t_error = h * h / (4 * r) / cos_min + 1e-4;
+    const double min_cos = std::cos(std::sqrt(3.0) * h / (2 * r));
+    double worst_shading[2];
+    for (int mode = 0; mode < 2; ++mode) {
+        const char *normals = mode == 0 ? "smooth" : "analytic";
+        Scene scene(load_scene_string(fmt::format(R"(<scene version="3.0.0"><shape type="sdfgrid">
+            <string name="filename" value="{}/tests/data/sphere-sdf.vol"/>
+            <string name="normals" value="{}"/>
+            <transform name="to_world"><translate x="-0.5" y="-0.5" z="-0.5"/><scale value="2"/></transform>
+            </shape></scene>)",
+                                                  RADIANT_SOURCE_DIR, normals)));
+        std::mt19937 rng(7);
+        std::uniform_real_distribution<float> u(-1, 1);
+        int missed = 0;
+        double worst_t = 0, worst_geometric = 1;
+        worst_shading[mode] = 1;
+        for (int i = 0; i < 2000; ++i) {
+            Vector3f a(u(rng), u(rng), u(rng)), b(u(rng), u(rng), u(rng));
+            if (!(norm(a) > 0.1f) || !(norm(b) > 0)) continue;
+            Point3f o = Point3f(0) + normalize(a) * 3;
+            Point3f target = Point3f(0) + normalize(b) * (0.6f * std::abs(u(rng)));
+            Ray ray(o, normalize(target - o));
+            SurfaceInteraction si = scene.ray_intersect(ray);
+            if (!si.is_valid()) {
+                ++missed;
+                continue;
+            }
+            // The analytic sphere's nearer hit.
+            double bq = dot(Vector3f(o), ray.d), c = dot(Vector3f(o), Vector3f(o)) - r * r;
+            double t = -bq - std::sqrt(bq * bq - c);
+            worst_t = std::max(worst_t, std::abs(si.t - t));
+            Vector3f radial = normalize(Vector3f(si.p));
+            worst_geometric = std::min(worst_geometric, double(dot(si.n, radial)));
+            worst_shading[mode] = std::min(worst_shading[mode], double(dot(si.sh_frame.n, radial)));
+        }
+        EXPECT_EQ(missed, 0) << normals;
+        EXPECT_LT(worst_t, max_t_error) << normals;
+        EXPECT_GT(worst_geometric, min_cos) << normals;
+        EXPECT_GT(worst_shading[mode], min_cos) << normals;
+    }
+    EXPECT_GT(worst_shading[0], worst_shading[1]) << "smooth normals must beat the gradient";
+}
+
+TEST(SDFGrid, RefusesWhatMitsubaRefuses) {
+    auto error = [](const std::string &body) {
+        try {
+            load_scene_string(fmt::format(
+                R"(<scene version="3.0.0"><shape type="sdfgrid">{}</shape></scene>)", body));
+        } catch (const Error &e) {
+            return std::string(e.what());
+        }
+        return std::string();
+    };
+    std::string sphere = fmt::format(
+        R"(<string name="filename" value="{}/tests/data/sphere-sdf.vol"/>)", RADIANT_SOURCE_DIR);
+    EXPECT_NE(error(sphere + R"(<emitter type="area"/>)").find("cannot be an area emitter"),
+              std::string::npos);
+    EXPECT_NE(error(sphere + R"(<string name="normals" value="flat"/>)").find("normals must be"),
+              std::string::npos);
+    EXPECT_NE(error(fmt::format(R"(<string name="filename" value="{}/scenes/volumes/colors.vol"/>)",
+                                RADIANT_SOURCE_DIR))
+                  .find("one channel"),
+              std::string::npos);
+    EXPECT_NE(error("").find("needs a filename"), std::string::npos);
 }

@@ -6,6 +6,10 @@
 scenes/volumes/smoke.vol   32^3, one channel: a smoke-like blob (three overlapping Gaussian
                            puffs carved by smooth value noise), largest value 1, which
                            scenes/validation/media-hetero.xml scales to its density.
+scenes/volumes/torus-sdf.vol  24^3, one channel: the signed distance to a torus (major radius
+                           0.3, minor 0.12 in the unit cube), for scenes/validation/sdfgrid.xml.
+tests/data/sphere-sdf.vol  16^3: the signed distance to a sphere of radius 0.35 at the cube's
+                           centre, which tests/test_shapes.cpp compares with an analytic sphere.
 scenes/volumes/colors.vol  8^3, three channels in [0.1, 0.9]: a colour field (a gradient per
                            axis bent by value noise), scenes/validation/texture-volume.xml's
                            reflectance.
@@ -80,7 +84,22 @@ def colors(n=8):
     return 0.1 + 0.8 * np.clip(field, 0, 1)
 
 
+def sdf(n, distance):
+    """distance(x, y, z) sampled on the n^3 vertices of the unit cube's grid."""
+    c = np.arange(n) / (n - 1)
+    z, y, x = np.meshgrid(c, c, c, indexing="ij")
+    return distance(x, y, z)
+
+
+def torus(x, y, z):
+    q = np.hypot(np.hypot(x - 0.5, z - 0.5) - 0.3, y - 0.5)
+    return q - 0.12
+
+
 def main():
+    write_vol(ROOT / "scenes/volumes/torus-sdf.vol", sdf(24, torus))
+    write_vol(ROOT / "tests/data/sphere-sdf.vol",
+              sdf(16, lambda x, y, z: np.sqrt((x - .5)**2 + (y - .5)**2 + (z - .5)**2) - 0.35))
     write_vol(ROOT / "scenes/volumes/smoke.vol", smoke())
     write_vol(ROOT / "scenes/volumes/colors.vol", colors())
     write_vol(ROOT / "tests/hard/volumes/zero.vol", np.zeros((4, 4, 4)))

@@ -17,7 +17,7 @@ constexpr unsigned AllRays = ~0u, SkipEmittersRay = 1u, EmitterGeometry = ~SkipE
 
 void user_bounds(const RTCBoundsFunctionArguments *args) {
     auto *shape = static_cast<const Shape *>(args->geometryUserPtr);
-    BoundingBox b = shape->bbox();
+    BoundingBox b = shape->primitive_bbox(args->primID);
     *args->bounds_o = {b.lo.x, b.lo.y, b.lo.z, 0, b.hi.x, b.hi.y, b.hi.z, 0};
 }
 

@@ -32,7 +32,7 @@ float read_f32(const char *p) {
 
 } // namespace
 
-VolFile read_vol_file(const std::string &path) {
+VolFile read_vol_file(const std::string &path, bool allow_negative) {
     auto fail = [&](const std::string &msg) -> Error {
         return Error(fmt::format("volume file '{}': {}", path, msg));
     };
@@ -76,12 +76,11 @@ VolFile read_vol_file(const std::string &path) {
         throw fail("read error");
     for (uint64_t i = 0; i < values; ++i) {
         float v = vol.data[i];
-        if (std::isfinite(v) && v >= 0) continue;
+        if (std::isfinite(v) && (v >= 0 || allow_negative)) continue;
         uint64_t voxel = i / vol.channels, x = voxel % vol.res[0],
                  y = voxel / vol.res[0] % vol.res[1], z = voxel / vol.res[0] / vol.res[1];
-        throw fail(fmt::format("voxel ({}, {}, {}) holds {}; values must be finite and not "
-                               "negative",
-                               x, y, z, v));
+        throw fail(fmt::format("voxel ({}, {}, {}) holds {}; values must be finite{}", x, y, z, v,
+                               allow_negative ? "" : " and not negative"));
     }
     return vol;
 }

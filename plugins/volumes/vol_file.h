@@ -22,7 +22,7 @@ struct VolFile {
 
 /// Reads `path`; throws radiant::Error naming the file and what is wrong with it (not a volume
 /// file, another version or encoding, a size that does not match the header, values that are
-/// not finite or negative).
-VolFile read_vol_file(const std::string &path);
+/// not finite, or negative unless `allow_negative`: a signed distance field has them).
+VolFile read_vol_file(const std::string &path, bool allow_negative = false);
 
 } // namespace radiant

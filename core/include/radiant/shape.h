@@ -59,6 +59,9 @@ public:
     /// Number of primitives (Embree user geometry items) of an analytic shape.
     virtual uint32_t primitive_count() const { return 1; }
     virtual BoundingBox bbox() const = 0;
+    /// Bounds of primitive `prim` of an analytic shape (Embree's user-geometry bounds), for a
+    /// shape of many primitives (`sdfgrid`'s voxels); the whole shape's by default.
+    virtual BoundingBox primitive_bbox(uint32_t prim) const { return bbox(); }
     /// Ray test for analytic shapes: returns the hit distance in (ray.tmin, ray.tmax) or Inf.
     virtual float intersect(const Ray &ray, uint32_t prim) const { return Inf; }
     /// Completes a hit at distance `t` (with Embree's barycentrics `uv` for meshes).
