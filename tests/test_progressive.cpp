@@ -426,7 +426,9 @@ TEST(Checkpoint, IntegratorsWithTheirOwnLoopsResumeBitForBit) {
                                    " --checkpoint 0.000001 -o " + dir + "/a.exr");
         ASSERT_EQ(r.exit_code, 0) << r.output;
         ASSERT_TRUE(fs::exists(dir + "/a.exr.state"));
-        if (ptracer) EXPECT_EQ(read_image(dir + "/a.exr").metadata["radiant:stopped_by"], "time");
+        if (ptracer) {
+            EXPECT_EQ(read_image(dir + "/a.exr").metadata["radiant:stopped_by"], "time");
+        }
         r = test::run_radiant("render " + file + " -q --pass-spp 2 " +
                               (ptracer ? "--spp 64" : "--spp 8") + " --resume " + dir +
                               "/a.exr.state -o " + dir + "/b.exr");
