@@ -325,3 +325,22 @@ TEST(SpectrumTypes, ReferenceSceneRejectsUniformEmissionReadAsAFlatSpectrum) {
         R"(<spectrum name="radiance" value="6"/>)");
     EXPECT_FALSE(r.passed()) << r.summary();
 }
+
+TEST(SpectrumTypes, FloatTexturesTakeSpectraAsTheMeanOfTheirChannels) {
+    // Mitsuba 3.9.1 takes a spectrum or <rgb> for alpha (a texture) and reads it as a single
+    // value by its srgb texture's eval_1, the mean of the channels (0.2 for 0.1, 0.2, 0.3).
+    auto image = [](const std::string &alpha) {
+        return test::render_string(test::scene_xml(fmt::format(R"(<shape type="sphere">
+            <bsdf type="roughconductor">{}</bsdf></shape><emitter type="constant"/>)",
+                                                               alpha)))
+            .data;
+    };
+    auto reference = image(R"(<float name="alpha" value="0.2"/>)");
+    EXPECT_EQ(image(R"(<spectrum name="alpha" value="0.2"/>)"), reference);
+    EXPECT_EQ(
+        image(
+            R"(<spectrum type="uniform" name="alpha"><float name="value" value="0.2"/></spectrum>)"),
+        reference);
+    EXPECT_EQ(image(R"(<rgb name="alpha" value="0.1, 0.2, 0.3"/>)"), reference);
+    EXPECT_NE(image(R"(<float name="alpha" value="0.25"/>)"), reference);
+}

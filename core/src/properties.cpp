@@ -142,6 +142,13 @@ std::shared_ptr<Texture> Properties::get_float_texture(const std::string &name,
                                                        std::optional<float> def) const {
     const Property *p = find(name);
     if (p && p->type == PropertyType::Object) return get_texture(name);
+    if (p && p->type == PropertyType::Color) {
+        // A colour or spectrum given for a float (Mitsuba takes it as a texture): the mean of
+        // its channels, which is what Mitsuba's srgb texture returns as a single value.
+        p->used = true;
+        Color c = std::get<Color>(p->value);
+        return std::make_shared<ConstantTexture>(Color((c.r + c.g + c.b) / 3));
+    }
     return std::make_shared<ConstantTexture>(Color(get_float(name, def)));
 }
 

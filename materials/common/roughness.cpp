@@ -23,7 +23,7 @@ Roughness::Roughness(const Properties &props, float default_alpha) {
     m_type = read_type(props);
     for (const char *name : {"alpha", "alpha_u", "alpha_v"})
         if (props.has(name) && props.type_of(name) != PropertyType::Object &&
-            !(props.get_float(name) > 0))
+            !(props.get_float_texture(name)->mean().r > 0))
             throw props.error(name, "roughness must be positive");
     if (props.has("alpha")) {
         if (props.has("alpha_u") || props.has("alpha_v"))

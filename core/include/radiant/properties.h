@@ -78,7 +78,8 @@ public:
     /// A colour parameter that may also be a nested texture; values become constant textures.
     std::shared_ptr<Texture> get_texture(const std::string &name,
                                          std::optional<Color> def = {}) const;
-    /// A float parameter that may also be a nested texture (read with `Texture::eval_1`).
+    /// A float parameter that may also be a nested texture (read with `Texture::eval_1`) or a
+    /// colour or spectrum (the mean of its channels, as Mitsuba's srgb texture gives it).
     std::shared_ptr<Texture> get_float_texture(const std::string &name,
                                                std::optional<float> def = {}) const;
     /// A parameter that may be a nested <volume>; a texture, a number or a colour becomes a
