@@ -1,5 +1,6 @@
 add_library(radiant-core SHARED
   src/checkpoint.cpp
+  src/cluster.cpp
   src/compare.cpp
   src/converge.cpp
   src/discrete.cpp
@@ -50,6 +51,16 @@ add_library(radiant-images MODULE src/image_module.cpp)
 target_include_directories(radiant-images PRIVATE include)
 target_link_libraries(radiant-images PRIVATE fmt::fmt PkgConfig::OIIO PkgConfig::OCIO)
 add_dependencies(radiant-core radiant-images)
+
+# MPI (Open MPI's libraries), loaded by cluster.cpp only when the program runs under an MPI
+# launcher: a plain run maps none of it.
+option(RADIANT_MPI "Build libradiant-mpi.so, for rendering across MPI ranks (mpirun, srun)" OFF)
+if(RADIANT_MPI)
+  find_package(MPI REQUIRED COMPONENTS CXX)
+  add_library(radiant-mpi MODULE mpi/mpi_cluster.cpp)
+  target_link_libraries(radiant-mpi PRIVATE radiant-core MPI::MPI_CXX TBB::tbb)
+  install(TARGETS radiant-mpi LIBRARY DESTINATION lib)
+endif()
 
 # The OpenColorIO config sits in share/ beside the program, where image_io.cpp looks for it.
 configure_file(ocio/config.ocio ${CMAKE_BINARY_DIR}/share/radiant/ocio/config.ocio COPYONLY)

@@ -251,3 +251,17 @@ radiant_test(test_spectrum)
 radiant_test(test_filters)
 radiant_test(test_depth)
 radiant_test(test_samplers)
+radiant_test(test_cluster)
+target_link_libraries(test_cluster PRIVATE TBB::tbb)
+
+# The distributed render under mpirun (tests/mpi/test_mpi.sh), wherever libradiant-mpi is built
+# (tools/setup.sh builds it); each mpirun is bounded by its own --timeout.
+if(TARGET radiant-mpi)
+  foreach(case identical_path identical_ptracer identical_others photons power progressive
+          killed stopped_worker stopped_root scene_error)
+    add_test(NAME mpi.${case}
+      COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi/test_mpi.sh ${CMAKE_BINARY_DIR}
+              ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/tests/output/mpi/${case} ${case})
+    set_tests_properties(mpi.${case} PROPERTIES TIMEOUT 900)
+  endforeach()
+endif()

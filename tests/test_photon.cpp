@@ -80,6 +80,34 @@ TEST(PhotonRecord, Is32BytesAndKeepsDirectionsAndNormals) {
     EXPECT_LT(worst_normal, 0.02f);
 }
 
+TEST(PhotonBatch, RecordCountsTravelCompactlyAndExactly) {
+    // Runs of photons that stored nothing (a caustic map), counts above a varint byte, and a
+    // trailing run, after bytes already packed.
+    std::vector<uint64_t> ends;
+    uint64_t total = 0;
+    for (uint64_t j = 0; j < 20000; ++j) {
+        if (j % 150 == 7) total += 1;
+        if (j == 9000) total += 300;
+        ends.push_back(total);
+    }
+    Bytes bytes;
+    pack(bytes, std::vector<int>{1, 2, 3});
+    pack_ends(bytes, ends.data(), ends.size());
+    EXPECT_LT(bytes.size(), ends.size() / 20);
+    size_t at = 0;
+    EXPECT_EQ(unpack<int>(bytes, at), (std::vector<int>{1, 2, 3}));
+    std::vector<uint64_t> back(ends.size(), 99);
+    unpack_ends(bytes, at, back.data(), back.size());
+    EXPECT_EQ(back, ends);
+    EXPECT_EQ(at, bytes.size());
+    std::vector<uint64_t> none(5, 0), none_back(5, 1);
+    Bytes empty;
+    pack_ends(empty, none.data(), none.size());
+    at = 0;
+    unpack_ends(empty, at, none_back.data(), none_back.size());
+    EXPECT_EQ(none_back, none);
+}
+
 TEST(PhotonKernels, IntegrateToOneOverTheDisk) {
     // Midpoint rule over the radius: int_0^r k(d) 2 pi d dd.
     for (float r2 : {1e-4f, 1.f, 9.f}) {

@@ -9,7 +9,7 @@ packages=(build-essential cmake ninja-build pkg-config
   libembree-dev libopenimageio-dev openimageio-tools libopenexr-dev libopencolorio-dev
   libtbb-dev libgtest-dev libpugixml-dev libcli11-dev libboost-dev libfmt-dev
   libassimp-dev libnanoflann-dev libbenchmark-dev zlib1g-dev python3-venv python3-dev pybind11-dev
-  clang libclang-rt-14-dev)
+  clang libclang-rt-14-dev libopenmpi-dev openmpi-bin)
 missing=()
 for p in "${packages[@]}"; do
   dpkg -s "$p" >/dev/null 2>&1 || missing+=("$p")
@@ -30,13 +30,14 @@ if ! "$venv/bin/python" -c "import scikit_build_core, pytest, numpy" 2>/dev/null
   "$venv/bin/pip" install -q scikit-build-core pytest numpy
 fi
 
-cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release -DPython_EXECUTABLE="$PWD/$venv/bin/python"
+cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release -DPython_EXECUTABLE="$PWD/$venv/bin/python" \
+  -DRADIANT_MPI=ON
 cmake --build build
 
 # The wheel packages build/ as it is (not isolated, so the CMake cache is kept; nothing is
 # compiled again); the tests install it with pytest and NumPy from build/wheelhouse alone.
 rm -f build/wheelhouse/radiant-*.whl
 "$venv/bin/pip" wheel -q . --no-build-isolation --no-deps -w build/wheelhouse -C build-dir=build \
-  -C cmake.define.RADIANT_TESTS=ON -C cmake.define.RADIANT_BENCHMARKS=ON
+  -C cmake.define.RADIANT_TESTS=ON -C cmake.define.RADIANT_BENCHMARKS=ON -C cmake.define.RADIANT_MPI=ON
 ls build/wheelhouse/pytest-*.whl build/wheelhouse/numpy-*.whl >/dev/null 2>&1 ||
   "$venv/bin/pip" download -q -d build/wheelhouse pytest numpy

@@ -4,3 +4,6 @@ target_link_libraries(radiant PRIVATE radiant::core radiant-check CLI11::CLI11)
 set_target_properties(radiant PROPERTIES BUILD_RPATH "${CMAKE_BINARY_DIR}/lib"
                                          INSTALL_RPATH "$ORIGIN/../lib")
 install(TARGETS radiant RUNTIME DESTINATION bin)
+if(TARGET radiant-mpi)
+  add_dependencies(radiant radiant-mpi)
+endif()

@@ -1,6 +1,7 @@
 #include "commands.h"
 #include "progress.h"
 #include "radiant/checkpoint.h"
+#include "radiant/cluster.h"
 #include "radiant/compare.h"
 #include "radiant/image_io.h"
 #include "radiant/logging.h"
@@ -33,6 +34,30 @@ extern "C" void on_stop_signal(int sig) {
     g_interrupted = true;
 }
 
+/// A render state as rank 0 sends it to the other ranks on resume.
+static Bytes state_bytes(const RenderState &s) {
+    Bytes out;
+    pack(out, &s.spp, 1);
+    for (const auto *part : {&s.tiles, &s.moments}) {
+        const uint64_t n = part->size();
+        pack(out, &n, 1);
+        for (const std::vector<double> &v : *part) pack(out, v);
+    }
+    pack(out, s.extra);
+    return out;
+}
+static RenderState state_from(const Bytes &in) {
+    RenderState s;
+    size_t at = 0;
+    s.spp = unpack<uint32_t>(in, at).at(0);
+    for (auto *part : {&s.tiles, &s.moments}) {
+        part->resize(unpack<uint64_t>(in, at).at(0));
+        for (std::vector<double> &v : *part) v = unpack<double>(in, at);
+    }
+    s.extra = unpack<double>(in, at);
+    return s;
+}
+
 static void stop_ticker(std::thread &ticker, std::mutex &m, std::condition_variable &wake,
                         bool &running) {
     {
@@ -44,7 +69,12 @@ static void stop_ticker(std::thread &ticker, std::mutex &m, std::condition_varia
 }
 
 int render(const RenderArgs &args) {
+    // Under MPI every rank loads the scene and renders its share; rank 0 alone reports, saves
+    // and writes.
+    Cluster &ranks = cluster();
+    const bool root = ranks.is_root();
     set_quiet(args.quiet);
+    set_silent(!root);
     std::vector<fs::path> inputs;
     Scene scene(load_scene_file(args.scene, args.parser, &inputs));
     std::vector<fs::path> outputs = args.outputs;
@@ -53,7 +83,7 @@ int render(const RenderArgs &args) {
     bool display = !args.preview.empty();
     std::vector<fs::path> written = outputs;
     if (!args.preview.empty()) written.push_back(args.preview);
-    for (const fs::path &out : written) {
+    for (const fs::path &out : root ? written : std::vector<fs::path>{}) {
         std::string ext = out.extension().string();
         if (ext != ".exr" && ext != ".png" && ext != ".jpg" && ext != ".jpeg")
             throw Error(fmt::format("cannot write '{}': the format must be .exr, .png or .jpg",
@@ -88,14 +118,22 @@ int render(const RenderArgs &args) {
     RenderState resumed;
     fs::path state_file = outputs.front().string() + ".state";
     if (want_state) key = checkpoint_key(inputs, args.parser, sampler.seed());
-    if (!args.resume.empty()) resumed = read_checkpoint(args.resume, key);
+    if (!args.resume.empty()) {
+        Bytes saved;
+        if (root) {
+            resumed = read_checkpoint(args.resume, key);
+            if (ranks.size() > 1) saved = state_bytes(resumed);
+        }
+        ranks.broadcast(saved);
+        if (!root) resumed = state_from(saved);
+    }
 
     const uint64_t pixels = uint64_t(film.width()) * film.height();
-    ProgressBar bar(!args.quiet && isatty(STDERR_FILENO), pixels * sampler.sample_count());
+    ProgressBar bar(!args.quiet && root && isatty(STDERR_FILENO), pixels * sampler.sample_count());
     bar.set_budgets(sampler.sample_count(), args.time, args.target_error);
     RenderOptions opts;
     opts.threads = args.threads;
-    opts.cancel = &g_interrupted;
+    opts.cancel = ranks.cancel_flag(g_interrupted);
     // The render's threads report progress as they go; a ticker redraws the bar twice a second
     // whatever the integrator does (a preprocess that reports nothing, long passes).
     std::mutex bar_mutex;
@@ -116,23 +154,25 @@ int render(const RenderArgs &args) {
         return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     };
     double last_checkpoint = 0, last_preview = 0;
-    opts.after_pass = [&](const PassReport &r) {
-        {
-            std::lock_guard lock(bar_mutex);
-            bar.set_pass(r.passes, r.spp, r.error);
-        }
-        double t = since_start();
-        // The last call saves the completed passes, also after an interrupt.
-        if (args.checkpoint_every > 0 && (r.last || t - last_checkpoint >= args.checkpoint_every)) {
-            write_checkpoint(state_file, key, r.state());
-            last_checkpoint = t;
-        }
-        if (!args.preview.empty() && !r.last && t - last_preview >= args.preview_every) {
-            write_image(film.develop(), args.preview, args.view);
-            last_preview = t;
-        }
-        return true;
-    };
+    if (root)
+        opts.after_pass = [&](const PassReport &r) {
+            {
+                std::lock_guard lock(bar_mutex);
+                bar.set_pass(r.passes, r.spp, r.error);
+            }
+            double t = since_start();
+            // The last call saves the completed passes, also after an interrupt.
+            if (args.checkpoint_every > 0 &&
+                (r.last || t - last_checkpoint >= args.checkpoint_every)) {
+                write_checkpoint(state_file, key, r.state());
+                last_checkpoint = t;
+            }
+            if (!args.preview.empty() && !r.last && t - last_preview >= args.preview_every) {
+                write_image(film.develop(), args.preview, args.view);
+                last_preview = t;
+            }
+            return true;
+        };
     std::signal(SIGINT, on_stop_signal);
     std::signal(SIGTERM, on_stop_signal);
 
@@ -142,10 +182,17 @@ int render(const RenderArgs &args) {
             bar.update(fraction);
     });
     RenderStats stats;
+    // An integrator that cannot share its work renders on rank 0 alone.
+    const bool renders = root || integrator.distributed();
+    if (!integrator.distributed() && ranks.size() > 1)
+        radiant::info("{} does not render across ranks: rank 0 renders alone",
+                      integrator.plugin_name());
     try {
-        integrator.preprocess(scene, opts);
-        opts.elapsed = since_start();
-        stats = integrator.render(scene, opts);
+        if (renders) {
+            integrator.preprocess(scene, opts);
+            opts.elapsed = since_start();
+            stats = integrator.render(scene, opts);
+        }
     } catch (...) {
         stop_ticker(ticker, bar_mutex, bar_wake, rendering);
         throw;
@@ -154,6 +201,10 @@ int render(const RenderArgs &args) {
     bar.finish();
     std::signal(SIGINT, SIG_DFL);
     std::signal(SIGTERM, SIG_DFL);
+    // Every rank has finished before rank 0 writes: when one dies or hangs, the job ends with
+    // no file at the output path.
+    ranks.finish();
+    if (!root) return 0;
 
     Image img = film.develop();
     img.metadata["radiant:version"] = RADIANT_VERSION;

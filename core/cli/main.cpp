@@ -1,6 +1,7 @@
 // radiant command line: render, plugins, info.
 #include "commands.h"
 #include "converge.h"
+#include "radiant/cluster.h"
 #include "radiant/logging.h"
 #include "radiant/plugin_registry.h"
 #include "test_plugin.h"
@@ -149,6 +150,7 @@ int main(int argc, char **argv) {
         PluginRegistry::instance().set_search_path(paths);
         PluginRegistry::instance().set_lenient(lenient);
         if (render->parsed()) {
+            start_cluster();
             if (render->count("--spp") && ra.parser.spp < 1)
                 throw Error(fmt::format("--spp must be at least 1, got {}", ra.parser.spp));
             if (render->count("--seed") && ra.parser.seed < 0)
@@ -187,10 +189,9 @@ int main(int argc, char **argv) {
             return cli::converge(cv);
         }
         return cli::info(info_scene, parse_defines(info_defines, {}));
-    } catch (const Error &e) {
-        std::fprintf(stderr, "radiant: error: %s\n", e.what());
-        return 1;
     } catch (const std::exception &e) {
+        // Under MPI the first rank to fail ends every rank, and rank 0 prints its line.
+        cluster().fail(e.what());
         std::fprintf(stderr, "radiant: error: %s\n", e.what());
         return 1;
     }

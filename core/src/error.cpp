@@ -22,14 +22,18 @@ Error::Error(const std::string &msg, SourceLocation loc, std::string plugin)
     : std::runtime_error(compose(msg, loc, plugin)), m_msg(msg), m_loc(std::move(loc)),
       m_plugin(std::move(plugin)) {}
 
-static std::atomic<bool> g_quiet{false};
+static std::atomic<bool> g_quiet{false}, g_silent{false};
 
 void set_quiet(bool quiet) {
     g_quiet = quiet;
 }
 
+void set_silent(bool silent) {
+    g_silent = silent;
+}
+
 void log(LogLevel level, const std::string &msg) {
-    if (level == LogLevel::Info && g_quiet) return;
+    if ((level == LogLevel::Info && g_quiet) || g_silent) return;
     std::fprintf(stderr, "%s%s\n", level == LogLevel::Warn ? "warning: " : "", msg.c_str());
 }
 

@@ -1,5 +1,6 @@
 #include "radiant/integrator.h"
 #include "error_estimate.h"
+#include "radiant/cluster.h"
 #include "radiant/error.h"
 #include "radiant/scene.h"
 
@@ -10,12 +11,42 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <limits>
 #include <mutex>
 
 namespace radiant {
 
 static constexpr int TileSize = 32;
+
+namespace {
+
+/// A deliberate error for the tests that show the distributed render's check has power
+/// (RADIANT_TEST_MPI_FAULT=drop:R or twice:R, read only with several ranks): the colour a pass
+/// adds to the tiles rank R renders is dropped (their weights kept, so they are divided by the
+/// full sample count) or merged twice.
+struct TestFault {
+    int rank = -1;
+    bool twice = false;
+    void apply(const std::vector<double> &before, std::vector<double> &after, int channels) const {
+        for (size_t k = 0; k < after.size() && k < before.size(); ++k)
+            if (k % size_t(channels) != 3) after[k] = twice ? 2 * after[k] - before[k] : before[k];
+    }
+};
+
+TestFault test_fault(const Cluster &ranks) {
+    TestFault f;
+    const char *v = std::getenv("RADIANT_TEST_MPI_FAULT");
+    if (!v || ranks.size() == 1) return f;
+    std::string s = v;
+    size_t colon = s.find(':');
+    if (colon == std::string::npos) return f;
+    f.twice = s.substr(0, colon) == "twice";
+    f.rank = std::atoi(s.c_str() + colon + 1);
+    return f;
+}
+
+} // namespace
 
 uint32_t PassSchedule::next_end(uint32_t begin, uint32_t spp, uint64_t pixels) const {
     uint64_t size = fixed_spp;
@@ -118,17 +149,15 @@ RenderStats SamplingIntegrator::render(const Scene &scene, const RenderOptions &
         opts.progress(wanted ? double(resumed + samples.load()) / double(wanted) : 1.0);
     };
 
-    auto render_tile = [&](size_t tile, uint32_t s0, uint32_t s1) {
-        ImageBlock &block = *blocks[tile];
-        snapshot[tile] = block.sums();
-        ErrorTile *error = estimate ? &errors[tile] : nullptr;
-        if (error) error_snapshot[tile] = error->sums();
-        touched[tile] = 1;
+    // Renders samples [s0, s1) of `tile` into `block` (and `error`); returns the samples
+    // taken and those left out as non-finite.
+    auto render_tile = [&](ImageBlock &block, ErrorTile *error, size_t tile, uint32_t s0,
+                           uint32_t s1) {
         int ox = int(tile % tx) * TileSize, oy = int(tile / tx) * TileSize;
         int bw = std::min(TileSize, w - ox), bh = std::min(TileSize, h - oy);
         auto sampler = proto.clone();
         std::vector<float> aov(aovs.size());
-        uint64_t bad = 0;
+        uint64_t bad = 0, total = 0;
         // Checked every sample so that an interrupt stops within a fraction of a second.
         for (int y = oy; y < oy + bh && !stop(); ++y) {
             uint64_t taken = 0;
@@ -150,10 +179,56 @@ RenderStats SamplingIntegrator::render(const Scene &scene, const RenderOptions &
                     if (error) error->add(x - ox, y - oy, s, L);
                 }
             }
-            samples += taken;
+            samples += taken, total += taken;
             report_progress(false);
         }
         invalid += bad;
+        return std::pair{total, bad};
+    };
+    // Rank 0 keeps every tile's sums; another rank gets a tile's sums with the item, renders
+    // the pass into them, as rank 0 would, and sends them back: the same bits at any rank count.
+    Cluster &ranks = cluster();
+    const bool root = ranks.is_root();
+    const TestFault fault = test_fault(ranks);
+    uint32_t s0 = 0, s1 = 0;
+    WorkItems pass_items;
+    pass_items.count = tiles;
+    auto keep_snapshot = [&](size_t t) {
+        snapshot[t] = blocks[t]->sums();
+        if (estimate) error_snapshot[t] = errors[t].sums();
+        touched[t] = 1;
+    };
+    pass_items.input = [&](size_t t, Bytes &in) {
+        keep_snapshot(t);
+        pack(in, blocks[t]->sums());
+        if (estimate) pack(in, errors[t].sums());
+    };
+    pass_items.run = [&](size_t t, const Bytes *in, Bytes *out) {
+        ErrorTile *error = estimate ? &errors[t] : nullptr;
+        if (!in) {
+            keep_snapshot(t);
+            render_tile(*blocks[t], error, t, s0, s1);
+            return;
+        }
+        size_t at = 0;
+        if (!blocks[t]->set_sums(unpack<double>(*in, at)))
+            fail("rank 0 sent a tile of another film");
+        if (error) error->sums() = unpack<double>(*in, at);
+        auto [taken, bad] = render_tile(*blocks[t], error, t, s0, s1);
+        pack(*out, blocks[t]->sums());
+        if (error) pack(*out, error->sums());
+        const uint64_t counts[2] = {taken, bad};
+        pack(*out, counts, 2);
+    };
+    pass_items.result = [&](size_t t, int from, const Bytes &out) {
+        size_t at = 0;
+        std::vector<double> sums = unpack<double>(out, at);
+        if (from == fault.rank) fault.apply(blocks[t]->sums(), sums, blocks[t]->channels());
+        blocks[t]->set_sums(sums);
+        if (estimate) errors[t].sums() = unpack<double>(out, at);
+        std::vector<uint64_t> counts = unpack<uint64_t>(out, at);
+        samples += counts.at(0), invalid += counts.at(1);
+        report_progress(false);
     };
 
     RenderStats stats;
@@ -180,17 +255,17 @@ RenderStats SamplingIntegrator::render(const Scene &scene, const RenderOptions &
     };
     double last_pass_rate = 0, pass_start = start; // seconds per sample of the last pass
     tbb::task_arena arena(opts.threads > 0 ? opts.threads : tbb::task_arena::automatic);
-    while (state.spp < spp) {
-        const uint32_t s0 = state.spp, s1 = opts.passes.next_end(s0, spp, pixels);
+    // Rank 0 takes every decision between passes; the others follow it.
+    bool more = state.spp < spp;
+    while (ranks.agree(more)) {
+        s0 = state.spp, s1 = opts.passes.next_end(s0, spp, pixels);
         std::fill(touched.begin(), touched.end(), 0);
-        arena.execute([&] {
-            tbb::parallel_for(
-                tbb::blocked_range<size_t>(0, tiles, 1),
-                [&](const tbb::blocked_range<size_t> &r) {
-                    for (size_t t = r.begin(); t != r.end() && !stop(); ++t) render_tile(t, s0, s1);
-                },
-                tbb::simple_partitioner());
-        });
+        arena.execute([&] { ranks.run(pass_items); });
+        more = false;
+        if (!root) {
+            state.spp = s1;
+            continue;
+        }
         if (stop()) {
             // Keep the completed passes only: every pixel then has the same samples.
             for (size_t t = 0; t < tiles; ++t)
@@ -200,7 +275,7 @@ RenderStats SamplingIntegrator::render(const Scene &scene, const RenderOptions &
                 }
             stats.stopped_by = StopReason::Interrupted;
             stats.cancelled = true;
-            break;
+            continue;
         }
         state.spp = s1;
         ++stats.passes;
@@ -221,18 +296,19 @@ RenderStats SamplingIntegrator::render(const Scene &scene, const RenderOptions &
         if (opts.after_pass && !opts.after_pass(report(false, t - start))) {
             stats.stopped_by = StopReason::Interrupted;
             stats.cancelled = true;
-            break;
+            continue;
         }
-        if (state.spp >= spp) break;
+        if (state.spp >= spp) continue;
         if (estimate && stats.error_estimate <= opts.target_error) {
             stats.stopped_by = StopReason::Error;
-            break;
+            continue;
         }
         const uint32_t next = opts.passes.next_end(state.spp, spp, pixels) - state.spp;
         if (budget > 0 && t - start + last_pass_rate * double(uint64_t(next) * pixels) > budget) {
             stats.stopped_by = StopReason::Time;
-            break;
+            continue;
         }
+        more = true;
     }
     if (stats.cancelled || stats.passes == 0) {
         film.clear();

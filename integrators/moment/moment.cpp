@@ -30,6 +30,7 @@ public:
         m_any->preprocess(scene, opts);
     }
     std::vector<double> preprocess_state() const override { return m_any->preprocess_state(); }
+    bool distributed() const override { return m_any->distributed(); }
     RenderStats render(const Scene &scene, const RenderOptions &opts) override {
         if (m_nested) return SamplingIntegrator::render(scene, opts);
         m_any->set_record_moments(true);

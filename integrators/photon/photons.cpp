@@ -1,11 +1,10 @@
 #include "photons.h"
+#include "radiant/cluster.h"
 
 #include "radiant/emitter.h"
 #include "radiant/shape.h"
 
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
-
+#include <algorithm>
 #include <cmath>
 
 namespace radiant::photon {
@@ -176,35 +175,107 @@ void trace_photon(const Scene &scene, const EmitterTable &emitters, const TraceO
     }
 }
 
+namespace {
+
+void put_varint(Bytes &out, uint64_t v) {
+    for (; v >= 0x80; v >>= 7) out.push_back(std::byte(uint8_t(v) | 0x80));
+    out.push_back(std::byte(uint8_t(v)));
+}
+uint64_t get_varint(const Bytes &in, size_t &at) {
+    uint64_t v = 0;
+    for (int shift = 0;; shift += 7) {
+        const auto b = uint8_t(in.at(at++));
+        v |= uint64_t(b & 0x7f) << shift;
+        if (!(b & 0x80)) return v;
+    }
+}
+
+} // namespace
+
+void pack_ends(Bytes &out, const uint64_t *ends, size_t n) {
+    Bytes code;
+    uint64_t before = 0, gap = 0;
+    for (size_t j = 0; j < n; before = ends[j], ++j) {
+        if (ends[j] == before) {
+            ++gap;
+            continue;
+        }
+        put_varint(code, gap), put_varint(code, ends[j] - before);
+        gap = 0;
+    }
+    pack(out, code);
+}
+void unpack_ends(const Bytes &in, size_t &at, uint64_t *ends, size_t n) {
+    const Bytes code = unpack<std::byte>(in, at);
+    size_t j = 0, k = 0;
+    uint64_t total = 0;
+    while (k < code.size()) {
+        const uint64_t gap = get_varint(code, k), stored = get_varint(code, k);
+        for (uint64_t g = 0; g < gap && j < n; ++g) ends[j++] = total;
+        if (j < n) ends[j++] = total += stored;
+    }
+    while (j < n) ends[j++] = total;
+}
+
 PhotonBatch trace_photons(const Scene &scene, const EmitterTable &emitters,
                           const TraceOptions &opts, uint64_t first, uint64_t count) {
     PhotonBatch batch;
     batch.offsets.assign(count + 1, 0);
     if (emitters.empty() || count == 0) return batch;
-    // Fixed chunks, concatenated in order: the result does not depend on the threads.
+    // Fixed chunks, concatenated in order: the result depends on neither the threads nor the
+    // ranks, which take the chunks as work items; every rank gets rank 0's concatenation.
     constexpr uint64_t Chunk = 4096;
     const uint64_t chunks = (count + Chunk - 1) / Chunk;
     std::vector<std::vector<PhotonRecord>> parts(chunks);
     const Sampler &proto = scene.sensor().sampler();
-    tbb::parallel_for(tbb::blocked_range<uint64_t>(0, chunks, 1), [&](const auto &range) {
+    auto trace_chunk = [&](uint64_t c, std::vector<PhotonRecord> &part, uint64_t *counts) {
         auto sampler = proto.clone();
-        for (uint64_t c = range.begin(); c != range.end(); ++c) {
-            uint64_t lo = c * Chunk, hi = std::min(count, lo + Chunk);
-            for (uint64_t j = lo; j < hi; ++j) {
-                trace_photon(scene, emitters, opts, *sampler, first + j, parts[c]);
-                batch.offsets[j + 1] = parts[c].size();
-            }
-        }
-    });
-    // offsets hold each chunk's local counts so far; make them global.
-    uint64_t base = 0;
-    for (uint64_t c = 0; c < chunks; ++c) {
         uint64_t lo = c * Chunk, hi = std::min(count, lo + Chunk);
-        for (uint64_t j = lo; j < hi; ++j) batch.offsets[j + 1] += base;
-        base += parts[c].size();
+        for (uint64_t j = lo; j < hi; ++j) {
+            trace_photon(scene, emitters, opts, *sampler, first + j, part);
+            counts[j - lo] = part.size();
+        }
+    };
+    WorkItems items;
+    items.count = chunks;
+    items.run = [&](size_t c, const Bytes *, Bytes *out) {
+        if (!out) return trace_chunk(c, parts[c], &batch.offsets[c * Chunk + 1]);
+        std::vector<PhotonRecord> part;
+        std::vector<uint64_t> counts(std::min(count, (c + 1) * Chunk) - c * Chunk);
+        trace_chunk(c, part, counts.data());
+        pack(*out, part);
+        pack_ends(*out, counts.data(), counts.size());
+    };
+    items.result = [&](size_t c, int, const Bytes &out) {
+        size_t at = 0;
+        parts[c] = unpack<PhotonRecord>(out, at);
+        unpack_ends(out, at, &batch.offsets[c * Chunk + 1],
+                    std::min(count, (c + 1) * Chunk) - c * Chunk);
+    };
+    Cluster &ranks = cluster();
+    ranks.run(items);
+    if (ranks.is_root()) {
+        // offsets hold each chunk's local counts so far; make them global.
+        uint64_t base = 0;
+        for (uint64_t c = 0; c < chunks; ++c) {
+            uint64_t lo = c * Chunk, hi = std::min(count, lo + Chunk);
+            for (uint64_t j = lo; j < hi; ++j) batch.offsets[j + 1] += base;
+            base += parts[c].size();
+        }
+        batch.records.reserve(base);
+        for (auto &part : parts)
+            batch.records.insert(batch.records.end(), part.begin(), part.end());
     }
-    batch.records.reserve(base);
-    for (auto &part : parts) batch.records.insert(batch.records.end(), part.begin(), part.end());
+    if (ranks.size() > 1) {
+        Bytes all;
+        if (ranks.is_root()) pack(all, batch.records), pack_ends(all, &batch.offsets[1], count);
+        ranks.broadcast(all);
+        if (!ranks.is_root()) {
+            size_t at = 0;
+            batch.records = unpack<PhotonRecord>(all, at);
+            unpack_ends(all, at, &batch.offsets[1], count);
+        }
+    }
     return batch;
 }
 

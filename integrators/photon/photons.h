@@ -4,6 +4,7 @@
 
 #include "radiant/bsdf.h"
 #include "radiant/bssrdf.h"
+#include "radiant/cluster.h"
 #include "radiant/discrete.h"
 #include "radiant/sampler.h"
 #include "radiant/scene.h"
@@ -75,8 +76,16 @@ struct PhotonBatch {
     std::vector<uint64_t> offsets;
 };
 
+/// Traces the batch; under MPI the ranks take its chunks, and every rank gets the whole batch.
 PhotonBatch trace_photons(const Scene &scene, const EmitterTable &emitters,
                           const TraceOptions &opts, uint64_t first, uint64_t count);
+
+/// Appends the cumulative record counts ends[0, n) (ends[j]: the records of photons 0..j)
+/// as (photons that stored nothing, records of the next one) pairs of varints: a caustic map
+/// stores a photon in a hundred or more, so these bytes, not 8 per photon, travel between ranks.
+void pack_ends(Bytes &out, const uint64_t *ends, size_t n);
+/// Reads what pack_ends appended at `at` into ends[0, n), and moves `at` past it.
+void unpack_ends(const Bytes &in, size_t &at, uint64_t *ends, size_t n);
 
 /// Traces photon `index` with `sampler` and appends its records to `out`.
 void trace_photon(const Scene &scene, const EmitterTable &emitters, const TraceOptions &opts,

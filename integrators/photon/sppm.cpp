@@ -10,6 +10,7 @@
 // reasoning of photonmapper.cpp).
 #include "kernels.h"
 #include "photons.h"
+#include "radiant/cluster.h"
 
 #include "radiant/error.h"
 #include "radiant/integrator.h"
@@ -52,6 +53,7 @@ public:
     bool supports_subsurface() const override { return true; }
 
     bool resumable() const override { return true; }
+    bool distributed() const override { return true; }
 
     RenderStats render(const Scene &scene, const RenderOptions &opts) override {
         auto now = [&] { return opts.now(); };
@@ -108,15 +110,27 @@ public:
         };
         const double budget = time_budget(opts);
         tbb::task_arena arena(opts.threads > 0 ? opts.threads : tbb::task_arena::automatic);
+        Cluster &ranks = cluster();
+        const bool root = ranks.is_root();
+        auto cancelled = [&] { return opts.cancel && opts.cancel->load(); };
         arena.execute([&] {
-            for (double pass_start = start; done < passes;) {
-                if (opts.cancel && opts.cancel->load()) {
-                    stats.cancelled = true;
-                    stats.stopped_by = StopReason::Interrupted;
-                    break;
-                }
+            // Rank 0 decides each pass; the others follow it.
+            auto another = [&] {
+                if (done >= passes) return false;
+                if (!cancelled()) return true;
+                stats.cancelled = true;
+                stats.stopped_by = StopReason::Interrupted;
+                return false;
+            };
+            bool more = another();
+            for (double pass_start = start; ranks.agree(more);) {
+                more = false;
                 run_pass(scene, emitters, done, t);
                 ++done, ++stats.passes;
+                if (!root) {
+                    more = true;
+                    continue;
+                }
                 if (opts.progress) opts.progress(double(done) / passes);
                 const double t_end = now();
                 if (opts.after_pass) {
@@ -124,15 +138,16 @@ public:
                     if (!opts.after_pass(report(false, t_end))) {
                         stats.cancelled = true;
                         stats.stopped_by = StopReason::Interrupted;
-                        break;
+                        continue;
                     }
                 }
                 // A time budget ends the render before a pass that would not fit.
                 if (budget > 0 && done < passes && t_end - start + (t_end - pass_start) > budget) {
                     stats.stopped_by = StopReason::Time;
-                    break;
+                    continue;
                 }
                 pass_start = t_end;
+                more = another();
             }
         });
         stats.invalid_samples = develop(film, done);

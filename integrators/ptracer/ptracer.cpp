@@ -3,9 +3,11 @@
 // connected too (what the camera sees of them directly) unless hide_emitters. Light paths are
 // cut into fixed chunks; each renders into its own film-sized block and the blocks merge in
 // chunk order, so the image does not depend on the thread count (a few chunks per thread are
-// in flight at once). The spread of the chunk
+// in flight at once). Across MPI ranks the chunks are handed out the same way and rank 0
+// merges their images in the same order. The spread of the chunk
 // images gives each pixel's variance, which is how `moment` gets it from this integrator.
 #include "radiant/bsdf.h"
+#include "radiant/cluster.h"
 #include "radiant/error.h"
 #include "radiant/integrator.h"
 #include "radiant/plugin.h"
@@ -37,6 +39,7 @@ public:
 
     bool can_record_moments() const override { return true; }
     bool resumable() const override { return true; }
+    bool distributed() const override { return true; }
 
     RenderStats render(const Scene &scene, const RenderOptions &opts) override {
         auto now = [&] { return opts.now(); };
@@ -72,7 +75,8 @@ public:
         const uint64_t resumed = merged;
         auto first_path = [&](uint64_t c) { return c * total / chunks; };
         struct Finished {
-            std::unique_ptr<ImageBlock> block;
+            /// The chunk's colour sums per pixel and channel.
+            std::vector<double> color;
             uint64_t invalid = 0;
             bool whole = false;
         };
@@ -80,35 +84,60 @@ public:
         std::mutex merge_mutex;
         auto stop = [&] { return opts.cancel && opts.cancel->load(std::memory_order_relaxed); };
 
-        auto render_chunk = [&](uint64_t c) {
+        // Traces chunk c: its colour sums, its non-finite contributions, whether it is whole.
+        auto trace_chunk = [&](uint64_t c) {
             const uint64_t first = first_path(c), last = first_path(c + 1);
             auto block = film.create_block(0, 0, w, h);
             auto sampler = proto.clone();
-            uint64_t bad = 0, i = first;
+            Finished f;
+            uint64_t i = first;
             for (; i < last && !stop(); ++i) {
                 // Light path i uses the random numbers of camera sample i / npix of pixel i % npix.
                 sampler->start(uint32_t(i % npix % w), uint32_t(i % npix / w), uint32_t(i / npix));
-                bad += trace(scene, sensor, shape_of, *sampler, *block, w, h);
+                f.invalid += trace(scene, sensor, shape_of, *sampler, *block, w, h);
             }
+            f.whole = i == last;
+            f.color.resize(npix * 3);
+            for (int y = 0; y < h; ++y)
+                for (int x = 0; x < w; ++x) {
+                    std::array<double, 3> s = block->color_sum(x, y);
+                    std::copy(s.begin(), s.end(), f.color.begin() + (size_t(y) * w + x) * 3);
+                }
+            return f;
+        };
+        // Rank 0: merges the finished chunks that follow the merged ones, in chunk order.
+        auto merge = [&](uint64_t c, Finished f) {
             std::lock_guard lock(merge_mutex);
-            finished[c] = {std::move(block), bad, i == last};
+            finished[c] = std::move(f);
             while (merged < chunks && finished[merged].whole) {
-                const ImageBlock &b = *finished[merged].block;
+                const std::vector<double> &color = finished[merged].color;
                 // This chunk's own estimate of a pixel is npix / its paths times its splats.
                 const double scale =
                     double(npix) / double(first_path(merged + 1) - first_path(merged));
-                for (int y = 0; y < h; ++y)
-                    for (int x = 0; x < w; ++x) {
-                        std::array<double, 3> s = b.color_sum(x, y);
-                        size_t k = (size_t(y) * w + x) * 3;
-                        for (int j = 0; j < 3; ++j)
-                            sum[k + j] += s[j], sum2[k + j] += (s[j] * scale) * (s[j] * scale);
-                    }
+                for (size_t k = 0; k < npix * 3; ++k)
+                    sum[k] += color[k], sum2[k] += (color[k] * scale) * (color[k] * scale);
                 invalid += finished[merged].invalid;
                 finished[merged] = {};
                 ++merged;
                 if (opts.progress) opts.progress(double(merged) / double(chunks));
             }
+        };
+        uint64_t c0 = merged, c1 = merged;
+        WorkItems window_items;
+        window_items.run = [&](size_t k, const Bytes *in, Bytes *out) {
+            Finished f = trace_chunk(c0 + k);
+            if (!out) return merge(c0 + k, std::move(f));
+            pack(*out, f.color);
+            const uint64_t counts[2] = {f.invalid, uint64_t(f.whole)};
+            pack(*out, counts, 2);
+        };
+        window_items.result = [&](size_t k, int, const Bytes &out) {
+            size_t at = 0;
+            Finished f;
+            f.color = unpack<double>(out, at);
+            std::vector<uint64_t> counts = unpack<uint64_t>(out, at);
+            f.invalid = counts.at(0), f.whole = counts.at(1) != 0;
+            merge(c0 + k, std::move(f));
         };
 
         RenderStats stats;
@@ -130,27 +159,39 @@ public:
         };
 
         tbb::task_arena arena(opts.threads > 0 ? opts.threads : tbb::task_arena::automatic);
-        // Chunks run in windows of twice the thread count: a block waits for every earlier one
-        // to merge, so this bounds the film-sized blocks alive at once. A window is the pass
-        // of this integrator: budgets, checkpoints and previews come between windows.
-        const uint64_t window = 2 * uint64_t(std::max(1, arena.max_concurrency()));
+        Cluster &ranks = cluster();
+        const bool root = ranks.is_root();
+        // Chunks run in windows of twice the threads (of every rank): a chunk waits for every
+        // earlier one to merge, so this bounds the film-sized images alive at once. A window
+        // is the pass of this integrator: budgets, checkpoints and previews come between
+        // windows. Rank 0 decides each window, and the others follow.
+        const uint64_t window =
+            2 * uint64_t(std::max(1, arena.max_concurrency())) * uint64_t(ranks.size());
         // A time budget ends the render before a window that would not fit; the image is
         // normalised by the paths traced, so it stays unbiased.
         const double budget = time_budget(opts);
         arena.execute([&] {
             double window_start = start;
-            for (uint64_t c0 = merged; c0 < chunks;) {
-                const uint64_t c1 = std::min(chunks, c0 + window);
-                tbb::parallel_for(
-                    tbb::blocked_range<uint64_t>(c0, c1, 1),
-                    [&](const tbb::blocked_range<uint64_t> &r) {
-                        for (uint64_t c = r.begin(); c != r.end(); ++c) render_chunk(c);
-                    },
-                    tbb::simple_partitioner());
+            for (bool more = c0 < chunks;;) {
+                uint64_t next[2] = {c0, more ? std::min(chunks, c0 + window) : c0};
+                Bytes decision;
+                pack(decision, next, 2);
+                ranks.broadcast(decision);
+                size_t at = 0;
+                std::vector<uint64_t> agreed = unpack<uint64_t>(decision, at);
+                c0 = agreed.at(0), c1 = agreed.at(1);
+                if (c1 == c0) break;
+                window_items.count = c1 - c0;
+                ranks.run(window_items);
+                more = false;
+                if (!root) {
+                    c0 = c1, more = true;
+                    continue;
+                }
                 if (merged < c1) {
                     stats.cancelled = true;
                     stats.stopped_by = StopReason::Interrupted;
-                    break;
+                    continue;
                 }
                 ++stats.passes;
                 c0 = c1;
@@ -160,14 +201,15 @@ public:
                     if (!opts.after_pass(report(false, t))) {
                         stats.cancelled = true;
                         stats.stopped_by = StopReason::Interrupted;
-                        break;
+                        continue;
                     }
                 }
                 if (budget > 0 && c0 < chunks && t - start + (t - window_start) > budget) {
                     stats.stopped_by = StopReason::Time;
-                    break;
+                    continue;
                 }
                 window_start = t;
+                more = c0 < chunks;
             }
         });
         develop(film, sum, sum2, merged, chunks, total, spp);

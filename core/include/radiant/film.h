@@ -55,6 +55,8 @@ public:
     /// Restores sums taken from `sums()` of a block of the same size and channels; false
     /// (and the block unchanged) when their size differs.
     bool set_sums(const std::vector<double> &sums);
+    /// Values per pixel in `sums()`: RGB, weight, then the moments and AOVs it keeps.
+    int channels() const { return m_channels; }
 
 private:
     friend class Film;

@@ -137,6 +137,10 @@ public:
     /// (`RenderOptions::resume`) and the film developed so far: checkpoints and previews need
     /// it. False by default.
     virtual bool resumable() const { return false; }
+    /// Whether `preprocess` and `render` share their work over the ranks of `cluster()` (every
+    /// rank then calls them; the image on rank 0 is the one a single process renders). False
+    /// by default: under MPI such an integrator renders on rank 0 alone.
+    virtual bool distributed() const { return false; }
     /// Mitsuba's `timeout` (seconds, read for every integrator; 0: none): like
     /// `RenderOptions::time_budget`.
     float timeout() const { return m_timeout; }
@@ -162,8 +166,10 @@ public:
     /// Passes of (sample range) x (tile) over TBB; each pixel sample calls `Li`. Each tile's
     /// sums grow in sample order and merge into the film in tile order, so the image depends
     /// on neither the thread count nor, with a box filter, the pass schedule.
+    /// Across MPI ranks, rank 0 hands out the (pass, tile) items and keeps every tile's sums.
     RenderStats render(const Scene &scene, const RenderOptions &opts) override;
     bool resumable() const override { return true; }
+    bool distributed() const override { return true; }
     /// Radiance arriving along `ray`.
     virtual Color Li(const Scene &scene, Sampler &sampler, const Ray &ray) const = 0;
     /// Whether the film keeps second moments of the samples (the `moment` integrator).
