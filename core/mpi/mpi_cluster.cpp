@@ -156,7 +156,7 @@ public:
 
     void finish() override {
         if (!m_thread.joinable()) return;
-        if (m_rank != 0) send(0, Done, {});
+        if (m_rank != 0) send(0, Done, message({m_sent + 8}));
         {
             std::unique_lock lock(m_mutex);
             m_done_from[m_rank] = true;
@@ -165,8 +165,9 @@ public:
         }
         m_thread.join();
         if (m_rank == 0 && m_size > 1)
-            info("mpi: {} ranks; work items taken by rank: {}; {:.3g} MB sent by rank 0", m_size,
-                 taken_list(), double(m_sent) / 1e6);
+            info("mpi: {} ranks; work items taken by rank: {}; {:.3g} MB sent by rank 0, {:.3g} "
+                 "MB by the others",
+                 m_size, taken_list(), double(m_sent) / 1e6, double(m_others_sent) / 1e6);
         MPI_Finalize();
     }
 
@@ -288,6 +289,7 @@ private:
                                   std::string(reinterpret_cast<const char *>(m.data()), m.size())));
         case Done:
             m_done_from[from] = true;
+            if (m.size() >= 8) m_others_sent += field(m, 0);
             break;
         }
     }
@@ -417,6 +419,7 @@ private:
     std::deque<Outgoing> m_outbox;
     std::vector<double> m_last_seen;
     std::atomic<uint64_t> m_sent{0}, m_items_run{0};
+    uint64_t m_others_sent = 0;
     // Rank 0's current batch of items.
     const WorkItems *m_items = nullptr;
     uint64_t m_batch = 0, m_batch_count = 0;

@@ -86,7 +86,7 @@ public:
             if (saved.size() != n * PixelValues)
                 fail("the saved state holds {} values, not the {} of sppm's {}x{} pixels",
                      saved.size(), n * PixelValues, w, h);
-            for (size_t i = 0; i < n; ++i) m_pixels[i] = unpack(&saved[i * PixelValues]);
+            for (size_t i = 0; i < n; ++i) m_pixels[i] = unpack_pixel(&saved[i * PixelValues]);
             done = std::min(opts.resume->spp, passes);
         }
         EmitterTable emitters(scene);
@@ -103,7 +103,8 @@ public:
             r.state = [&]() -> const RenderState & {
                 state.spp = done;
                 state.extra.resize(n * PixelValues);
-                for (size_t i = 0; i < n; ++i) pack(m_pixels[i], &state.extra[i * PixelValues]);
+                for (size_t i = 0; i < n; ++i)
+                    pack_pixel(m_pixels[i], &state.extra[i * PixelValues]);
                 return state;
             };
             return r;
@@ -153,10 +154,11 @@ public:
         stats.invalid_samples = develop(film, done);
         const double end = now();
         if (opts.after_pass) opts.after_pass(report(true, end));
-        info("sppm: {} passes of {} photons; {:.0f} photons stored per pass, {} bytes per "
-             "photon; camera {:.2f} s, photons {:.2f} s, grid {:.2f} s, gather {:.2f} s",
+        info("sppm: {} passes of {} photons; {:.0f} photons stored per pass (gathered "
+             "{} at a time, never kept); camera {:.2f} s, grid {:.2f} s, photons and gather "
+             "{:.2f} s, sums {:.2f} s",
              stats.passes, m_photons, stats.passes ? double(t.stored) / stats.passes : 0.0,
-             sizeof(PhotonRecord), t.camera, t.photons, t.grid, t.gather);
+             PhotonChunk, t.camera, t.grid, t.photons, t.sums);
         stats.spp = done;
         stats.samples = uint64_t(stats.passes) * n;
         stats.seconds = end - start;
@@ -165,6 +167,8 @@ public:
 
 private:
     using Clock = std::chrono::steady_clock;
+    /// Photons per work item of a pass.
+    static constexpr uint64_t PhotonChunk = 4096;
 
     /// What a pixel keeps across passes.
     struct Pixel {
@@ -176,11 +180,11 @@ private:
     };
     /// A pixel as a saved state holds it: r2, n, tau and le.
     static constexpr size_t PixelValues = 8;
-    static void pack(const Pixel &px, double *out) {
+    static void pack_pixel(const Pixel &px, double *out) {
         out[0] = px.r2, out[1] = px.n;
         for (int c = 0; c < 3; ++c) out[2 + c] = px.tau[c], out[5 + c] = px.le[c];
     }
-    static Pixel unpack(const double *in) {
+    static Pixel unpack_pixel(const double *in) {
         Pixel px{in[0], in[1]};
         for (int c = 0; c < 3; ++c) px.tau[c] = in[2 + c], px.le[c] = in[5 + c];
         return px;
@@ -225,7 +229,7 @@ private:
     };
 
     struct Times {
-        double camera = 0, photons = 0, grid = 0, gather = 0;
+        double camera = 0, grid = 0, photons = 0, sums = 0;
         uint64_t stored = 0;
     };
 
@@ -255,34 +259,72 @@ private:
                 for (int c = 0; c < 3; ++c) m_pixels[i].le[c] += le[i][c];
 
         auto t1 = Clock::now();
+        Grid grid = build_grid(vps);
+
+        auto t2 = Clock::now();
         TraceOptions topts;
         // A visible point is at least one segment from the camera.
         topts.max_depth = m_max_depth == UnboundedDepth ? m_max_depth : m_max_depth - 1;
         topts.rr_depth = m_rr_depth, topts.stream = 2, topts.pass = pass;
-        PhotonBatch photons =
-            m_max_depth >= 2 ? trace_photons(scene, emitters, topts, 0, m_photons) : PhotonBatch{};
-        t.stored += photons.records.size();
-
-        auto t2 = Clock::now();
-        Grid grid = build_grid(vps);
+        // Chunks of photons, each traced and gathered by one work item on whichever rank takes
+        // it; its hits come back in photon order.
+        const uint64_t Chunk = PhotonChunk;
+        const uint64_t total = m_max_depth >= 2 && !emitters.empty() ? m_photons : 0;
+        const size_t chunks = size_t((total + Chunk - 1) / Chunk);
+        std::vector<std::vector<Hit>> hits(chunks);
+        std::vector<uint64_t> stored(chunks, 0);
+        auto trace_and_gather = [&](size_t c, std::vector<Hit> &out) {
+            std::vector<PhotonRecord> part;
+            auto sampler = sensor.sampler().clone();
+            for (uint64_t j = c * Chunk; j < std::min(total, (c + 1) * Chunk); ++j)
+                trace_photon(scene, emitters, topts, *sampler, j, part);
+            for (const PhotonRecord &ph : part) gather(grid, vps, ph, out);
+            return uint64_t(part.size());
+        };
+        WorkItems items;
+        items.count = chunks;
+        items.run = [&](size_t c, const Bytes *, Bytes *out) {
+            if (!out) {
+                stored[c] = trace_and_gather(c, hits[c]);
+                return;
+            }
+            std::vector<Hit> mine;
+            const uint64_t kept = trace_and_gather(c, mine);
+            pack(*out, mine);
+            pack(*out, &kept, 1);
+        };
+        items.result = [&](size_t c, int, const Bytes &out) {
+            size_t at = 0;
+            hits[c] = unpack<Hit>(out, at);
+            stored[c] = unpack<uint64_t>(out, at).at(0);
+        };
+        Cluster &ranks = cluster();
+        ranks.run(items);
 
         auto t3 = Clock::now();
-        constexpr size_t Chunk = 4096;
-        const size_t count = photons.records.size(), chunks = (count + Chunk - 1) / Chunk;
-        std::vector<std::vector<std::pair<uint32_t, Color>>> hits(chunks);
-        tbb::parallel_for(size_t(0), chunks, [&](size_t c) {
-            for (size_t j = c * Chunk; j < std::min(count, (c + 1) * Chunk); ++j)
-                gather(grid, vps, photons.records[j], hits[c]);
-        });
-        // Summed in photon order on one thread: no sum depends on scheduling.
+        // Summed in photon order on one thread of rank 0, which sends the sums to every rank:
+        // no sum depends on scheduling or ranks, and every rank updates its pixels alike.
         std::vector<uint32_t> found(n, 0);
         std::vector<Color> phi(n);
-        for (const auto &part : hits)
-            for (const auto &[i, c] : part) ++found[i], phi[i] += c;
+        uint64_t kept = 0;
+        if (ranks.is_root()) {
+            for (const auto &part : hits)
+                for (const Hit &hit : part) ++found[hit.pixel], phi[hit.pixel] += hit.value;
+            for (uint64_t k : stored) kept += k;
+        }
+        if (ranks.size() > 1) {
+            Bytes sums;
+            if (ranks.is_root()) pack(sums, found), pack(sums, phi), pack(sums, &kept, 1);
+            ranks.broadcast(sums);
+            size_t at = 0;
+            found = unpack<uint32_t>(sums, at), phi = unpack<Color>(sums, at);
+            kept = unpack<uint64_t>(sums, at).at(0);
+        }
+        t.stored += kept;
         for (size_t i = 0; i < n; ++i) update(m_pixels[i], found[i], phi[i], scene);
         auto t4 = Clock::now();
-        t.camera += seconds(t0, t1), t.photons += seconds(t1, t2), t.grid += seconds(t2, t3),
-            t.gather += seconds(t3, t4);
+        t.camera += seconds(t0, t1), t.grid += seconds(t1, t2), t.photons += seconds(t2, t3),
+            t.sums += seconds(t3, t4);
     }
 
     static double seconds(Clock::time_point a, Clock::time_point b) {
@@ -400,9 +442,15 @@ private:
         return g;
     }
 
+    /// A photon's contribution to the visible point of a pixel.
+    struct Hit {
+        uint32_t pixel;
+        Color value;
+    };
+
     /// The visible points within their radius of photon `ph`, with ph's contribution to each.
     void gather(const Grid &g, const std::vector<VisiblePoint> &vps, const PhotonRecord &ph,
-                std::vector<std::pair<uint32_t, Color>> &out) const {
+                std::vector<Hit> &out) const {
         int c[3];
         if (g.items.empty() || !g.cell_of(ph.p, c)) return;
         size_t b = g.hash(c[0], c[1], c[2]);
@@ -413,7 +461,7 @@ private:
             if (squared_norm(ph.p - vp.si.p) >= float(m_pixels[i].r2)) continue;
             if (vp.depth + ph.depth > m_max_depth || dot(pn, vp.n) < 0.5f) continue;
             Color f = photon_bsdf(*vp.bsdf, vp.si, vp.n, ph);
-            if (!f.is_black()) out.emplace_back(i, vp.beta * f * ph.power);
+            if (!f.is_black()) out.push_back({i, vp.beta * f * ph.power});
         }
     }
 
