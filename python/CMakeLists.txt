@@ -10,7 +10,7 @@ if(NOT Python_FOUND OR NOT pybind11_FOUND)
 endif()
 
 pybind11_add_module(_radiant MODULE src/module.cpp)
-target_link_libraries(_radiant PRIVATE radiant::core ${CMAKE_DL_LIBS})
+target_link_libraries(_radiant PRIVATE radiant::core TBB::tbb ${CMAKE_DL_LIBS})
 # The module opens plugins by name at run time; building it builds them.
 get_property(plugins GLOBAL PROPERTY RADIANT_PLUGINS)
 add_dependencies(_radiant ${plugins} radiant-images)

@@ -89,3 +89,15 @@ TEST(Needs, ImageLibrariesOnlyForFormatsOtherThanExr) {
     EXPECT_NE(png.output.find("libOpenImageIO"), std::string::npos);
     EXPECT_NE(png.output.find("libOpenColorIO"), std::string::npos);
 }
+
+TEST(Needs, MpiOnlyUnderAnMpiLauncher) {
+    std::string file = test::write_temp("plain.xml", test::scene_xml(R"(<shape type="sphere"/>
+        <emitter type="constant"/>)",
+                                                                     4, 1));
+    std::string dir = std::filesystem::path(file).parent_path().string();
+    auto plain =
+        test::run_radiant("render " + file + " -q -o " + dir + "/plain.exr", "LD_DEBUG=files ");
+    ASSERT_EQ(plain.exit_code, 0) << plain.output;
+    EXPECT_EQ(plain.output.find("libradiant-mpi"), std::string::npos);
+    EXPECT_EQ(plain.output.find("libmpi"), std::string::npos);
+}

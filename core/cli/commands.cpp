@@ -10,6 +10,7 @@
 #include "radiant/plugin_registry.h"
 
 #include <fmt/ranges.h>
+#include <tbb/task_arena.h>
 
 #include <algorithm>
 #include <atomic>
@@ -189,7 +190,9 @@ int render(const RenderArgs &args) {
                       integrator.plugin_name());
     try {
         if (renders) {
-            integrator.preprocess(scene, opts);
+            // --threads holds for a preprocess too (photon maps, radiosity's solver).
+            tbb::task_arena(opts.threads > 0 ? opts.threads : tbb::task_arena::automatic)
+                .execute([&] { integrator.preprocess(scene, opts); });
             opts.elapsed = since_start();
             stats = integrator.render(scene, opts);
         }

@@ -86,6 +86,11 @@ public:
 
     void run(const WorkItems &items) override {
         const uint64_t batch = ++m_batch_count;
+        ++m_running;
+        struct Leave {
+            std::atomic<int> &n;
+            ~Leave() { --n; }
+        } leave{m_running};
         const int threads = tbb::this_task_arena::max_concurrency();
         auto each_thread = [&](auto &&body) {
             tbb::parallel_for(
@@ -405,7 +410,11 @@ private:
             }
             if (!any && out.empty()) {
                 std::unique_lock lock(m_mutex);
-                m_wake.wait_for(lock, std::chrono::milliseconds(1));
+                // Work items in flight: answer within a fraction of an item's time.
+                if (m_running > 0)
+                    m_wake.wait_for(lock, std::chrono::microseconds(250));
+                else
+                    m_wake.wait_for(lock, std::chrono::milliseconds(1));
             }
         }
     }
@@ -420,6 +429,8 @@ private:
     std::vector<double> m_last_seen;
     std::atomic<uint64_t> m_sent{0}, m_items_run{0};
     uint64_t m_others_sent = 0;
+    /// Calls of `run` in progress on this rank.
+    std::atomic<int> m_running{0};
     // Rank 0's current batch of items.
     const WorkItems *m_items = nullptr;
     uint64_t m_batch = 0, m_batch_count = 0;

@@ -1,6 +1,7 @@
 #include "radiant/converge.h"
 
 #include <fmt/format.h>
+#include <tbb/task_arena.h>
 
 #include <chrono>
 
@@ -18,7 +19,9 @@ converge_series(Scene &scene, const Estimate &ref, size_t series, double budget,
         sampler.set_seed(1000 * series + step + 1);
         // A preprocess (photon maps, radiosity) depends on the seed and is part of the cost.
         auto start = std::chrono::steady_clock::now();
-        scene.integrator().preprocess(scene, opts);
+        tbb::task_arena(opts.threads > 0 ? opts.threads : tbb::task_arena::automatic).execute([&] {
+            scene.integrator().preprocess(scene, opts);
+        });
         RenderStats stats = scene.integrator().render(scene, opts);
         if (stats.cancelled) break;
         ConvergePoint p;

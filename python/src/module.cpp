@@ -10,6 +10,7 @@
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
+#include <tbb/task_arena.h>
 
 #include <dlfcn.h>
 #include <unistd.h>
@@ -173,7 +174,9 @@ std::shared_ptr<Image> render(PyScene &ps, uint32_t spp, uint64_t seed, int thre
             opts.time_budget = time.value_or(0);
             opts.target_error = target_error.value_or(0);
             const auto start = std::chrono::steady_clock::now();
-            scene->integrator().preprocess(*scene, opts);
+            tbb::task_arena(threads > 0 ? threads : tbb::task_arena::automatic).execute([&] {
+                scene->integrator().preprocess(*scene, opts);
+            });
             opts.elapsed =
                 std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
             stats = scene->integrator().render(*scene, opts);
