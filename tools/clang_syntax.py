@@ -1,5 +1,6 @@
 #!/usr/bin/env python3
-"""Compiles the sources that the clang fuzz build leaves out (tests/ and benchmarks/) with
+"""Compiles the sources that the clang fuzz build leaves out (tests/, benchmarks/ and the MPI
+module core/mpi/, when the GCC build has it) with
 clang++ -fsyntax-only and the project's warnings as errors, from the commands of a GCC build's
 compile_commands.json, two at a time. Exit status 1 if any file fails.
 
@@ -35,7 +36,8 @@ def main():
     build = pathlib.Path(sys.argv[1] if len(sys.argv) > 1 else ROOT / "build")
     entries = [e for e in json.loads((build / "compile_commands.json").read_text())
                if pathlib.Path(e["file"]).resolve().is_relative_to(ROOT / "tests")
-               or pathlib.Path(e["file"]).resolve().is_relative_to(ROOT / "benchmarks")]
+               or pathlib.Path(e["file"]).resolve().is_relative_to(ROOT / "benchmarks")
+               or pathlib.Path(e["file"]).resolve().is_relative_to(ROOT / "core" / "mpi")]
     failed = 0
     with concurrent.futures.ThreadPoolExecutor(2) as pool:
         for file, rc, err in pool.map(check, entries):

@@ -144,13 +144,14 @@ private:
         if (target > 0 && records.size() < target)
             warn("photonmapper: the {} map got only {} of {} photons from {} emitted", name,
                  records.size(), target, emitted);
+        const uint64_t hash = digest(records);
         auto map = std::make_unique<PhotonMap>(std::move(records), emitted);
         double secs =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         info("photonmapper: {} map: {} photons stored from {} emitted in {:.2f} s; {} bytes "
-             "per photon ({:.1f} MB), index {:.1f} MB",
+             "per photon ({:.1f} MB), index {:.1f} MB; digest {:016x}",
              name, map->size(), map->emitted(), secs, sizeof(PhotonRecord),
-             map->record_bytes() / 1e6, map->index_bytes() / 1e6);
+             map->record_bytes() / 1e6, map->index_bytes() / 1e6, hash);
         return map;
     }
 

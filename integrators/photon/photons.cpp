@@ -192,6 +192,14 @@ uint64_t get_varint(const Bytes &in, size_t &at) {
 
 } // namespace
 
+uint64_t digest(const std::vector<PhotonRecord> &records) {
+    uint64_t h = 14695981039346656037ull;
+    const auto *bytes = reinterpret_cast<const unsigned char *>(records.data());
+    for (size_t i = 0; i < records.size() * sizeof(PhotonRecord); ++i)
+        h = (h ^ bytes[i]) * 1099511628211ull;
+    return h;
+}
+
 void pack_ends(Bytes &out, const uint64_t *ends, size_t n) {
     Bytes code;
     uint64_t before = 0, gap = 0;

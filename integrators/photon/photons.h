@@ -80,6 +80,10 @@ struct PhotonBatch {
 PhotonBatch trace_photons(const Scene &scene, const EmitterTable &emitters,
                           const TraceOptions &opts, uint64_t first, uint64_t count);
 
+/// A 64-bit FNV-1a hash of the records' bytes (a record has no padding): equal maps, from one
+/// process or many ranks, print equal digests.
+uint64_t digest(const std::vector<PhotonRecord> &records);
+
 /// Appends the cumulative record counts ends[0, n) (ends[j]: the records of photons 0..j)
 /// as (photons that stored nothing, records of the next one) pairs of varints: a caustic map
 /// stores a photon in a hundred or more, so these bytes, not 8 per photon, travel between ranks.

@@ -58,14 +58,15 @@ identical_others)
   identical aov aov.xml 2 3
   ;;
 photons)
-  # The maps (their sizes in the log), SPPM's radii and counts (its render state) and the image.
-  stored='[0-9]+ photons stored (from [0-9]+ emitted|per pass)'
+  # The maps (their sizes and digests in the log), SPPM's radii and counts (its render state)
+  # and the image.
+  stored='[0-9]+ photons stored (from [0-9]+ emitted|per pass)|digest [0-9a-f]+'
   for integrator in photonmapper sppm; do
     args=(render "$caustic" -D res=32 --spp 4 --integrator "$integrator" --checkpoint 1000)
     "$radiant" "${args[@]}" --threads 2 -o one.exr 2>one.log
     mpi 2 300 "$radiant" "${args[@]}" --threads 1 -o two.exr 2>two.log
     check "$integrator: 2 ranks bit-identical to one process" same one.exr two.exr
-    check "$integrator: 2 ranks store the photons one process stores" \
+    check "$integrator: 2 ranks store the photons one process stores ($(grep -cE "$stored" two.log) lines)" \
       diff <(grep -oE "$stored" one.log) <(grep -oE "$stored" two.log)
     check "$integrator: the other rank took work items" \
       grep -qE 'work items taken by rank: [0-9]+, [1-9]' two.log
