@@ -30,4 +30,11 @@ if(RADIANT_TESTS)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/run.sh ${Python_EXECUTABLE}
                    ${CMAKE_BINARY_DIR})
   set_tests_properties(python.pytest PROPERTIES TIMEOUT 600)
+  # The fuzz target of load_dict (fuzz/load_dict.py, atheris) on the same wheel: its
+  # regressions replayed and a short fuzz in every test run.
+  set(fuzz_python bash ${PROJECT_SOURCE_DIR}/tools/fuzz.sh --dir ${CMAKE_BINARY_DIR}/fuzz-python)
+  add_test(NAME fuzz.replay_load_dict COMMAND ${fuzz_python} --replay load_dict)
+  add_test(NAME fuzz.smoke_load_dict COMMAND ${fuzz_python} --smoke 30 load_dict)
+  set_tests_properties(fuzz.replay_load_dict fuzz.smoke_load_dict PROPERTIES TIMEOUT 600
+    ENVIRONMENT "RADIANT_WHEELHOUSE=${CMAKE_BINARY_DIR}/wheelhouse" RESOURCE_LOCK fuzz_python)
 endif()

@@ -16,8 +16,11 @@
 #                                            on any failure
 #   tools/fuzz.sh --build-only               only configure and build
 # Options before the mode: --dir DIR (the build folder, default build-fuzz), --no-build.
-# Targets: scene_xml mesh serialized image volume. Copy each finding into
-# fuzz/regressions/TARGET/ once it is fixed, so that the test suite replays it.
+# Targets: scene_xml mesh serialized image volume (C++, libFuzzer) and load_dict (the Python
+# module's load_dict, with atheris: the wheel of build/ that tools/setup.sh makes, or of
+# RADIANT_WHEELHOUSE, in a venv in DIR/fuzz-work/load_dict/venv; it runs without fork mode, so
+# its first finding ends a campaign). Copy each finding into fuzz/regressions/TARGET/ once it is
+# fixed, so that the test suite replays it.
 set -euo pipefail
 src=$(cd "$(dirname "$0")/.." && pwd)
 cd "$src"
@@ -37,11 +40,14 @@ seconds=1200
 if [[ $mode != replay && $mode != hard && $# -gt 0 ]]; then seconds=$1; shift; fi
 targets=("$@")
 if [ ${#targets[@]} -eq 0 ]; then
-  targets=(scene_xml mesh serialized image volume)
+  targets=(scene_xml mesh serialized image volume load_dict)
   [ "$mode" = hard ] && targets=(path volpath)
 fi
 
-if [ "$build" = 1 ]; then
+only_python=1
+for t in "${targets[@]}"; do [ "$t" = load_dict ] || only_python=0; done
+[[ $mode = build || $mode = hard ]] && only_python=0
+if [ "$build" = 1 ] && [ "$only_python" = 0 ]; then
   if ! command -v clang++ >/dev/null; then
     sudo=""
     [ "$(id -u)" -eq 0 ] || sudo="sudo"
@@ -64,6 +70,23 @@ export LSAN_OPTIONS=suppressions=$src/tools/lsan.supp:print_suppressions=0
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 status=0
 
+# The command that fuzzes or replays a target. load_dict: the Python target in a venv holding
+# the module's wheel, NumPy and atheris (offline from the wheelhouse when it has them).
+engine() { # target
+  if [ "$1" != load_dict ]; then
+    echo "$dir/bin/fuzz_$1"
+    return
+  fi
+  local venv=$dir/fuzz-work/load_dict/venv wheels=${RADIANT_WHEELHOUSE:-$src/build/wheelhouse}
+  if ! "$venv/bin/python" -c "import atheris, radiant" 2>/dev/null; then
+    mkdir -p "$dir/fuzz-work/load_dict"
+    python3 -m venv --clear "$venv" >&2
+    "$venv/bin/pip" install -q --no-index --find-links "$wheels" radiant numpy atheris >&2 ||
+      "$venv/bin/pip" install -q --find-links "$wheels" radiant numpy atheris >&2
+  fi
+  echo "$venv/bin/python $src/fuzz/load_dict.py"
+}
+
 if [ "$mode" = replay ]; then
   for t in "${targets[@]}"; do
     inputs=(fuzz/regressions/"$t"/*)
@@ -71,7 +94,8 @@ if [ "$mode" = replay ]; then
     export ASAN_OPTIONS=$asan_options
     [[ $t = image || $t = scene_xml ]] && ASAN_OPTIONS=$asan_options_oiio
     # libFuzzer runs each file once; a report ends the run with the file's name above it.
-    if ! "$dir/bin/fuzz_$t" -runs=1 "${inputs[@]}"; then
+    read -r -a run <<<"$(engine "$t")"
+    if ! "${run[@]}" -runs=1 "${inputs[@]}"; then
       echo "fuzz: $t: a regression input fails (the last 'Running:' line above names it)"
       status=1
     fi
@@ -132,6 +156,7 @@ for t in "${targets[@]}"; do
     image) for f in scenes/textures/*.exr tests/bad/data/*.exr; do seed image 0 "$f"; done
            for f in scenes/textures/*.png tests/bad/data/*.png; do seed image 1 "$f"; done ;;
     volume) for f in tests/hard/volumes/*.vol tests/bad/data/*.vol; do seed volume 0 "$f"; done ;;
+    load_dict) ;;
     *) echo "fuzz: unknown target '$t'" >&2; exit 2 ;;
   esac
   cp fuzz/regressions/"$t"/* "$work/corpus/"
@@ -139,10 +164,11 @@ for t in "${targets[@]}"; do
   [ "$t" = scene_xml ] && options+=(-dict="$dict")
   export ASAN_OPTIONS=$asan_options
   [[ $t = image || $t = scene_xml ]] && ASAN_OPTIONS=$asan_options_oiio
+  read -r -a run <<<"$(engine "$t")"
   if [ "$mode" = smoke ]; then
     echo "fuzz: $t for $seconds s (stops at the first finding)"
     # A fixed seed: the same inputs in the same order on every run, so a finding recurs.
-    if ! "$dir/bin/fuzz_$t" "$work/corpus" "${options[@]}" -max_total_time="$seconds" \
+    if ! "${run[@]}" "$work/corpus" "${options[@]}" -max_total_time="$seconds" \
       -seed=1 -print_final_stats=1; then
       echo "fuzz: $t: finding saved at $(ls -t "$work"/{crash,leak,oom,timeout}-* 2>/dev/null |
         head -1)"
@@ -151,9 +177,12 @@ for t in "${targets[@]}"; do
     continue
   fi
   echo "fuzz: $t for $seconds s"
-  # Fork mode keeps fuzzing after a finding, so one run reports all it finds.
-  "$dir/bin/fuzz_$t" "$work/corpus" "${options[@]}" -fork=1 -ignore_crashes=1 -ignore_ooms=1 \
-    -ignore_timeouts=1 -max_total_time="$seconds" >"$work/log.txt" 2>&1 || true
+  # Fork mode keeps fuzzing after a finding, so one run reports all it finds (atheris has no
+  # fork mode: load_dict stops at its first).
+  keep_going=(-fork=1 -ignore_crashes=1 -ignore_ooms=1 -ignore_timeouts=1)
+  [ "$t" = load_dict ] && keep_going=()
+  "${run[@]}" "$work/corpus" "${options[@]}" "${keep_going[@]}" -max_total_time="$seconds" \
+    >"$work/log.txt" 2>&1 || true
   execs=$(grep -o '^#[0-9]*' "$work/log.txt" | tail -1 | tr -d '#')
   found=$(find "$work" -maxdepth 1 \( -name 'crash-*' -o -name 'leak-*' -o -name 'oom-*' \
     -o -name 'timeout-*' \) | wc -l)

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Installs what radiant needs from Debian 12's packages (only what is missing), then configures
 # and builds radiant in ./build, and packages the Python module of that build as a wheel in
-# build/wheelhouse (with the pytest and NumPy wheels its tests install offline). Safe to run again.
+# build/wheelhouse (with the pytest, NumPy and atheris wheels its tests and its fuzz target
+# install offline). Safe to run again.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -39,5 +40,5 @@ cmake --build build
 rm -f build/wheelhouse/radiant-*.whl
 "$venv/bin/pip" wheel -q . --no-build-isolation --no-deps -w build/wheelhouse -C build-dir=build \
   -C cmake.define.RADIANT_TESTS=ON -C cmake.define.RADIANT_BENCHMARKS=ON -C cmake.define.RADIANT_MPI=ON
-ls build/wheelhouse/pytest-*.whl build/wheelhouse/numpy-*.whl >/dev/null 2>&1 ||
-  "$venv/bin/pip" download -q -d build/wheelhouse pytest numpy
+ls build/wheelhouse/pytest-*.whl build/wheelhouse/numpy-*.whl build/wheelhouse/atheris-*.whl \
+  >/dev/null 2>&1 || "$venv/bin/pip" download -q -d build/wheelhouse pytest numpy atheris
