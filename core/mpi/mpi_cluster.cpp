@@ -9,6 +9,7 @@
 #include <tbb/task_arena.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <cstdlib>
 
 namespace radiant::mpi {
@@ -18,8 +19,18 @@ MpiCluster::MpiCluster() {
     MPI_Init_thread(nullptr, nullptr, MPI_THREAD_SERIALIZED, &provided);
     MPI_Comm_rank(MPI_COMM_WORLD, &m_rank);
     MPI_Comm_size(MPI_COMM_WORLD, &m_size);
+    // The message thread is not the thread that initialised MPI.
+    if (provided < MPI_THREAD_SERIALIZED) {
+        if (m_rank == 0)
+            std::fprintf(stderr, "radiant: error: this MPI library gives no thread support "
+                                 "(MPI_THREAD_SERIALIZED), which radiant needs\n");
+        MPI_Abort(MPI_COMM_WORLD, 1);
+    }
     if (const char *t = std::getenv("RADIANT_MPI_TIMEOUT"); t && std::atof(t) > 0)
         m_timeout = std::atof(t);
+    // A test hook: small fragments, so that the tests join long messages from many pieces.
+    if (const char *f = std::getenv("RADIANT_TEST_MPI_FRAGMENT"); f && std::atoll(f) > 0)
+        m_fragment = size_t(std::atoll(f));
     // Rank 0 waits the timeout for a silent rank; the others wait longer for rank 0, by
     // rank, so that when rank 0 stops, one rank reports it before the job ends.
     if (m_rank > 0) m_timeout += std::min(3.0 * (m_rank - 1), 10.0);
@@ -54,7 +65,7 @@ void MpiCluster::run(const WorkItems &items) {
         try {
             each_thread([&] {
                 while (std::optional<size_t> i = take(0)) {
-                    items.run(*i, nullptr, nullptr);
+                    run_item(items, *i, nullptr, nullptr);
                     ++m_items_run;
                 }
             });
@@ -71,17 +82,28 @@ void MpiCluster::run(const WorkItems &items) {
         return;
     }
     each_thread([&] {
-        for (uint64_t ticket = ask(batch);;) {
+        for (uint64_t ticket = ask(batch); !m_abandon;) {
             auto [item, input] = collect(ticket);
             if (item == NoItem) break;
             // The next item travels while this one runs.
             ticket = ask(batch);
             Bytes output;
-            items.run(item, &input, &output);
+            run_item(items, item, &input, &output);
             ++m_items_run;
             send(0, Result, message({batch, item}, output));
         }
     });
+}
+
+void MpiCluster::run_item(const WorkItems &items, size_t item, const Bytes *input, Bytes *output) {
+    try {
+        items.run(item, input, output);
+    } catch (...) {
+        // This rank's other threads stop taking items, so the error ends the job now rather
+        // than after the batch.
+        m_abandon = true;
+        throw;
+    }
 }
 
 void MpiCluster::broadcast(Bytes &data) {
@@ -139,8 +161,9 @@ void MpiCluster::send(int dest, int tag, Bytes data) {
 }
 
 std::optional<size_t> MpiCluster::take_locked(int rank) {
-    const bool cancelled = m_local_flag && m_local_flag->load();
-    if (!m_items || cancelled || m_next >= m_items->count) return std::nullopt;
+    // An interrupt does not stop the hand-out: items check it themselves, and an item that
+    // cannot stop (a photon chunk of an SPPM pass) must run for the pass to be whole.
+    if (!m_items || m_abandon || m_next >= m_items->count) return std::nullopt;
     ++m_taken[rank];
     return m_next++;
 }

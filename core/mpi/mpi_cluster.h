@@ -31,7 +31,9 @@ enum Tag : int {
     Cancel,
     Interrupt,
     Failure,
-    Done
+    Done,
+    /// A piece of a message longer than a fragment; its last piece carries the message's tag.
+    Fragment
 };
 
 /// The reply to a request when no item is left.
@@ -80,16 +82,26 @@ private:
     struct Outgoing {
         int dest, tag;
         Bytes data;
+        /// One per fragment.
+        std::vector<MPI_Request> requests = {};
+    };
+    /// The message being received.
+    struct Incoming {
         MPI_Request request = MPI_REQUEST_NULL;
+        int source = 0, tag = 0;
+        Bytes data;
+        double started = 0;
     };
 
     // The callers' side (mpi_cluster.cpp).
     /// Queues a message for the message thread to send.
     void send(int dest, int tag, Bytes data);
     /// Rank 0, with m_mutex held: the next item for rank `rank` (0: its own threads), none
-    /// when all are given out or the render is cancelled.
+    /// when all are given out or an item here threw.
     std::optional<size_t> take_locked(int rank);
     std::optional<size_t> take(int rank);
+    /// Runs an item; an exception sets m_abandon before it goes on.
+    void run_item(const WorkItems &items, size_t item, const Bytes *input, Bytes *output);
     /// Another rank: asks rank 0 for an item of `batch`; returns the ticket that `collect`
     /// takes. Replies come in the order asked.
     uint64_t ask(uint64_t batch);
@@ -102,7 +114,11 @@ private:
 
     // The message thread (mpi_messages.cpp).
     void loop();
-    /// Receives every message that has arrived, without blocking on a stopped sender.
+    void run_loop();
+    /// Posts the sends of a message, in fragments of at most m_fragment bytes.
+    void start_send(Outgoing &o);
+    /// Goes on receiving the current message or starts the next; true when one has arrived.
+    /// Never blocks, so a stopped sender cannot stop this rank.
     bool receive();
     void handle(int from, int tag, Bytes &&m);
     /// Ends the job when a rank this one listens to has been silent for the timeout.
@@ -133,7 +149,13 @@ private:
     std::map<uint64_t, std::pair<uint64_t, Bytes>> m_replies;
     std::deque<Bytes> m_broadcasts;
     std::atomic<bool> m_cancel{false};
-    std::atomic<bool> *m_local_flag = nullptr;
+    std::atomic<std::atomic<bool> *> m_local_flag{nullptr};
+    // The message thread's own.
+    Incoming m_incoming;
+    std::map<int, Bytes> m_partial;
+    size_t m_fragment = size_t(1) << 30;
+    /// Set when an item on this rank threw: its threads take no more items.
+    std::atomic<bool> m_abandon{false};
     std::string m_failure;
     std::vector<bool> m_done_from;
     bool m_acked = false, m_finished = false;

@@ -11,13 +11,23 @@
 namespace radiant::mpi {
 
 void MpiCluster::loop() {
+    // An exception here (a result that cannot be read, memory) must end the job with its line,
+    // not std::terminate.
+    try {
+        run_loop();
+    } catch (const std::exception &e) {
+        abort_job(e.what());
+    }
+}
+
+void MpiCluster::run_loop() {
     double last_beat = 0, failed_at = 0;
     bool cancel_sent = false, interrupt_sent = false;
     std::list<Outgoing> in_flight;
     for (;;) {
         std::deque<Outgoing> out;
         std::string failure;
-        bool finished = false;
+        bool finished = false, parted = false;
         {
             std::unique_lock lock(m_mutex);
             if (m_rank == 0) serve_requests();
@@ -25,6 +35,7 @@ void MpiCluster::loop() {
             failure = m_failure;
             finished =
                 std::all_of(m_done_from.begin(), m_done_from.end(), [](bool b) { return b; });
+            parted = m_rank == 0 ? m_acked : m_done_from[0];
         }
         if (!failure.empty()) {
             if (m_rank == 0) abort_job(failure);
@@ -44,7 +55,8 @@ void MpiCluster::loop() {
             for (int r = 0; r < m_size; ++r)
                 if (r != m_rank && (m_rank == 0 || r == 0)) out.push_back({r, Heartbeat, {}});
         }
-        const bool flagged = m_local_flag && m_local_flag->load();
+        const std::atomic<bool> *local = m_local_flag.load();
+        const bool flagged = local && local->load();
         if (flagged && m_rank == 0 && !cancel_sent) {
             cancel_sent = true;
             for (int r = 1; r < m_size; ++r) out.push_back({r, Cancel, {}});
@@ -55,16 +67,15 @@ void MpiCluster::loop() {
         }
         for (Outgoing &o : out) {
             in_flight.push_back(std::move(o));
-            Outgoing &f = in_flight.back();
-            MPI_Isend(f.data.data(), int(f.data.size()), MPI_BYTE, f.dest, f.tag, MPI_COMM_WORLD,
-                      &f.request);
+            start_send(in_flight.back());
         }
         for (auto it = in_flight.begin(); it != in_flight.end();) {
             int done = 0;
-            MPI_Test(&it->request, &done, MPI_STATUS_IGNORE);
+            MPI_Testall(int(it->requests.size()), it->requests.data(), &done, MPI_STATUSES_IGNORE);
             it = done ? in_flight.erase(it) : std::next(it);
         }
-        const bool any = receive();
+        bool any = false;
+        while (receive()) any = true;
         check_heartbeats();
         if (finished && m_rank == 0 && !m_acked) {
             // Every rank has finished: tell them, then end once the messages are out.
@@ -72,12 +83,13 @@ void MpiCluster::loop() {
             for (int r = 1; r < m_size; ++r) send(r, Done, {});
             continue;
         }
-        if (((m_rank == 0 && m_acked) || (m_rank != 0 && m_done_from[0])) && in_flight.empty() &&
-            m_outbox.empty()) {
+        if (parted && in_flight.empty()) {
             std::lock_guard lock(m_mutex);
-            m_finished = true;
-            m_changed.notify_all();
-            return;
+            if (m_outbox.empty()) {
+                m_finished = true;
+                m_changed.notify_all();
+                return;
+            }
         }
         if (!any && out.empty()) {
             std::unique_lock lock(m_mutex);
@@ -90,27 +102,54 @@ void MpiCluster::loop() {
     }
 }
 
+void MpiCluster::start_send(Outgoing &o) {
+    // MPI counts in int: a message longer than a fragment goes as Fragment messages and a last
+    // piece with its own tag, which the receiver joins (one sender's messages arrive in order).
+    const size_t size = o.data.size(),
+                 pieces = std::max<size_t>(1, (size + m_fragment - 1) / m_fragment);
+    o.requests.assign(pieces, MPI_REQUEST_NULL);
+    for (size_t k = 0; k < pieces; ++k) {
+        const size_t at = k * m_fragment, n = std::min(m_fragment, size - std::min(size, at));
+        MPI_Isend(o.data.data() + at, int(n), MPI_BYTE, o.dest, k + 1 < pieces ? Fragment : o.tag,
+                  MPI_COMM_WORLD, &o.requests[k]);
+    }
+}
+
 bool MpiCluster::receive() {
-    bool any = false;
-    for (;;) {
+    Incoming &in = m_incoming;
+    if (in.request == MPI_REQUEST_NULL) {
         int flag = 0;
         MPI_Message msg;
         MPI_Status status;
         MPI_Improbe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &flag, &msg, &status);
-        if (!flag) return any;
-        any = true;
+        if (!flag) return false;
         int count = 0;
         MPI_Get_count(&status, MPI_BYTE, &count);
-        Bytes data(static_cast<size_t>(count));
-        MPI_Request req;
-        MPI_Imrecv(data.data(), count, MPI_BYTE, &msg, &req);
-        for (int done = 0; !done;) {
-            MPI_Test(&req, &done, MPI_STATUS_IGNORE);
-            if (!done) check_heartbeats();
-        }
-        m_last_seen[status.MPI_SOURCE] = seconds();
-        if (status.MPI_TAG != Heartbeat) handle(status.MPI_SOURCE, status.MPI_TAG, std::move(data));
+        in.source = status.MPI_SOURCE, in.tag = status.MPI_TAG;
+        in.data.assign(size_t(count), std::byte(0));
+        in.started = seconds();
+        MPI_Imrecv(in.data.data(), count, MPI_BYTE, &msg, &in.request);
     }
+    // One message at a time, without waiting for it: the loop goes on sending heartbeats
+    // while a long one arrives.
+    int done = 0;
+    MPI_Test(&in.request, &done, MPI_STATUS_IGNORE);
+    if (!done) return false;
+    in.request = MPI_REQUEST_NULL;
+    m_last_seen[in.source] = seconds();
+    Bytes &partial = m_partial[in.source];
+    if (in.tag == Fragment) {
+        partial.insert(partial.end(), in.data.begin(), in.data.end());
+        return true;
+    }
+    Bytes data = std::move(in.data);
+    if (!partial.empty()) {
+        partial.insert(partial.end(), data.begin(), data.end());
+        data = std::move(partial);
+        partial = {};
+    }
+    if (in.tag != Heartbeat) handle(in.source, in.tag, std::move(data));
+    return true;
 }
 
 void MpiCluster::handle(int from, int tag, Bytes &&m) {
@@ -142,7 +181,7 @@ void MpiCluster::handle(int from, int tag, Bytes &&m) {
         m_cancel = true;
         break;
     case Interrupt:
-        if (m_local_flag) m_local_flag->store(true);
+        if (std::atomic<bool> *local = m_local_flag.load()) local->store(true);
         break;
     case Failure:
         lock.unlock();
@@ -163,6 +202,10 @@ void MpiCluster::check_heartbeats() {
     m_last_check = now;
     for (int r = 0; r < m_size; ++r) {
         if (r == m_rank || (m_rank != 0 && r != 0)) continue;
+        // A long message on its way counts as news, for as long as 10 MB/s would take.
+        if (m_incoming.request != MPI_REQUEST_NULL && m_incoming.source == r &&
+            now - m_incoming.started < m_timeout + double(m_incoming.data.size()) / 1e7)
+            continue;
         if (now - m_last_seen[r] > m_timeout)
             abort_job(fmt::format("rank {} stopped responding (no message for {:.0f} s); "
                                   "ending the render",

@@ -105,10 +105,13 @@ public:
                 }
             return f;
         };
-        // Rank 0: merges the finished chunks that follow the merged ones, in chunk order.
-        auto merge = [&](uint64_t c, Finished f) {
+        // Rank 0: keeps chunk c and merges the finished chunks that follow the merged ones, in
+        // chunk order. Another rank's chunk is only kept (on the message thread, which must
+        // not stall); rank 0's threads and the end of the window merge it.
+        auto merge = [&](uint64_t c, Finished f, bool keep_only) {
             std::lock_guard lock(merge_mutex);
-            finished[c] = std::move(f);
+            if (c < chunks) finished[c] = std::move(f);
+            if (keep_only) return;
             while (merged < chunks && finished[merged].whole) {
                 const std::vector<double> &color = finished[merged].color;
                 // This chunk's own estimate of a pixel is npix / its paths times its splats.
@@ -126,7 +129,7 @@ public:
         WorkItems window_items;
         window_items.run = [&](size_t k, const Bytes *in, Bytes *out) {
             Finished f = trace_chunk(c0 + k);
-            if (!out) return merge(c0 + k, std::move(f));
+            if (!out) return merge(c0 + k, std::move(f), false);
             pack(*out, f.color);
             const uint64_t counts[2] = {f.invalid, uint64_t(f.whole)};
             pack(*out, counts, 2);
@@ -137,7 +140,7 @@ public:
             f.color = unpack<double>(out, at);
             std::vector<uint64_t> counts = unpack<uint64_t>(out, at);
             f.invalid = counts.at(0), f.whole = counts.at(1) != 0;
-            merge(c0 + k, std::move(f));
+            merge(c0 + k, std::move(f), true);
         };
 
         RenderStats stats;
@@ -165,8 +168,12 @@ public:
         // earlier one to merge, so this bounds the film-sized images alive at once. A window
         // is the pass of this integrator: budgets, checkpoints and previews come between
         // windows. Rank 0 decides each window, and the others follow.
-        const uint64_t window =
-            2 * uint64_t(std::max(1, arena.max_concurrency())) * uint64_t(ranks.size());
+        // Across ranks the window also stays within 2 GiB of chunk images on rank 0.
+        const uint64_t threads = uint64_t(std::max(1, arena.max_concurrency())),
+                       chunk_bytes = npix * 3 * sizeof(double);
+        const uint64_t window = std::max(
+            2 * threads, std::min(2 * threads * uint64_t(ranks.size()),
+                                  (uint64_t(2) << 30) / std::max<uint64_t>(chunk_bytes, 1)));
         // A time budget ends the render before a window that would not fit; the image is
         // normalised by the paths traced, so it stays unbiased.
         const double budget = time_budget(opts);
@@ -188,6 +195,7 @@ public:
                     c0 = c1, more = true;
                     continue;
                 }
+                merge(chunks, {}, false);
                 if (merged < c1) {
                     stats.cancelled = true;
                     stats.stopped_by = StopReason::Interrupted;

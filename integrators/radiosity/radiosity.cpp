@@ -69,6 +69,9 @@ public:
     }
 
     Transport transport() const override { return Transport::DiffuseOnly; }
+    /// The solver stops by its own clock and interrupt, which would differ between ranks, and
+    /// may write its solution to a file: rank 0 solves and renders alone.
+    bool distributed() const override { return false; }
 
     void preprocess(const Scene &scene, const RenderOptions &opts) override {
         for (const auto &em : scene.emitters()) {

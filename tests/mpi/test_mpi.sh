@@ -48,7 +48,13 @@ identical() {
 }
 
 case $case in
-identical_path) identical path "$cbox" 1 2 3 ;;
+identical_path)
+  identical path "$cbox" 1 2 3
+  # Messages cut into 1000-byte fragments (tile sums are 32 kB and more) join to the same image.
+  RADIANT_TEST_MPI_FRAGMENT=1000 mpi 3 120 -x RADIANT_TEST_MPI_FRAGMENT "$radiant" render "$cbox" \
+    -D res=32 --spp 16 --integrator path --threads 2 -o fragments.exr -q
+  check "path: 3 ranks with messages in 1000-byte fragments bit-identical" same one.exr fragments.exr
+  ;;
 identical_ptracer) identical ptracer "$cbox" 1 2 3 ;;
 identical_others)
   for integrator in volpath volpathmis direct whitted; do identical "$integrator" "$cbox" 2 3; done
@@ -56,6 +62,13 @@ identical_others)
   wrapped '<integrator type="aov"><string name="aovs" value="dd:depth,nn:sh_normal"/>' >aov.xml
   identical moment moment.xml 2 3
   identical aov aov.xml 2 3
+  # radiosity renders on rank 0 alone, and says so.
+  rad=$src/scenes/cornell-box-radiosity.xml
+  "$radiant" render "$rad" -D res=32 --spp 4 -o one.exr -q
+  mpi 2 300 "$radiant" render "$rad" -D res=32 --spp 4 -o two.exr 2>rad.log
+  check "radiosity: 2 ranks bit-identical to one process" same one.exr two.exr
+  check "radiosity: rank 0 renders alone, with an info line" \
+    grep -q "radiosity does not render across ranks: rank 0 renders alone" rad.log
   ;;
 photons)
   # The maps (their sizes and digests in the log), SPPM's radii and counts (its render state)
@@ -108,6 +121,21 @@ progressive)
   mpi 2 120 "$radiant" "${args[@]}" --spp 1000000 --threads 1 --time 2 -o timed.exr -q
   check "a time budget ends a 2-rank render, rank 0 writing the image" \
     bash -c "iinfo -v timed.exr | grep -q 'radiant:stopped_by: \"time\"'"
+  # SPPM interrupted through rank 1 mid-pass: only whole passes count, so its state is one
+  # process's after as many passes.
+  sargs=(render "$caustic" -D res=32 --integrator sppm --checkpoint 1000)
+  mpi 2 120 "$radiant" "${sargs[@]}" --spp 100000 --threads 1 -o cut.exr -q &
+  job=$!
+  sleep 3
+  for p in $(pgrep -f "radiant render .*cut.exr"); do
+    grep -qz "^OMPI_COMM_WORLD_RANK=1\$" "/proc/$p/environ" 2>/dev/null && kill -INT "$p"
+  done
+  wait $job
+  passes=$(iinfo -v cut.exr | grep -oE 'radiant:spp: "?[0-9]+' | grep -oE '[0-9]+$')
+  check "sppm: an interrupt through rank 1 ends the render ($passes passes)" test "${passes:-0}" -gt 0
+  "$radiant" "${sargs[@]}" --spp "${passes:-1}" -o whole.exr -q
+  check "sppm: the interrupted 2-rank state is one process's after $passes passes" \
+    cmp cut.exr.state whole.exr.state
   ;;
 killed | stopped_worker | stopped_root)
   # A long render; after 3 s one rank is killed or stopped.

@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <cstring>
 #include <functional>
+#include <stdexcept>
 #include <string>
 #include <type_traits>
 #include <vector>
@@ -32,12 +33,17 @@ template <class T>
 void pack(Bytes &out, const std::vector<T> &values) {
     pack(out, values.data(), values.size());
 }
-/// Reads what `pack` appended at `at`, and moves `at` past it.
+/// Reads what `pack` appended at `at`, and moves `at` past it. Throws std::out_of_range when
+/// `in` holds less than that.
 template <class T>
 std::vector<T> unpack(const Bytes &in, size_t &at) {
     static_assert(std::is_trivially_copyable_v<T>);
     uint64_t count = 0;
+    if (at > in.size() || in.size() - at < sizeof count)
+        throw std::out_of_range("a message between ranks is cut short");
     std::memcpy(&count, in.data() + at, sizeof count);
+    if (count > (in.size() - at - sizeof count) / sizeof(T))
+        throw std::out_of_range("a message between ranks is cut short");
     std::vector<T> values(count);
     if (count) std::memcpy(values.data(), in.data() + at + sizeof count, count * sizeof(T));
     at += sizeof count + count * sizeof(T);
