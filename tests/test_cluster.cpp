@@ -1,6 +1,7 @@
 // The ranks of a render in one process (no MPI launcher): rank 0 of 1, every work item run
 // once, in place; and the packing that items travel in between ranks. The distributed render
 // itself is tested under mpirun by tests/mpi/test_mpi.sh.
+#include "common.h"
 #include "radiant/cluster.h"
 
 #include <gtest/gtest.h>
@@ -67,4 +68,17 @@ TEST(Cluster, PackedValuesComeBackInOrder) {
     EXPECT_TRUE(unpack<uint64_t>(b, at).empty());
     EXPECT_EQ(unpack<uint16_t>(b, at), (std::vector<uint16_t>{9, 8}));
     EXPECT_EQ(at, b.size());
+}
+
+TEST(Cluster, SrunWithoutAnMpiPluginIsRefused) {
+    // Slurm's srun sets SLURM_STEP_NUM_TASKS for every task, and PMI variables only with an
+    // MPI plugin; without one, N copies would each render the whole image.
+    auto r = test::run_radiant(
+        "render " +
+            test::write_temp("srun.xml", test::scene_xml("<shape type=\"sphere\"/>", 2, 1)) +
+            " -o " + test::write_temp("srun.exr", ""),
+        "SLURM_STEP_NUM_TASKS=4 ");
+    EXPECT_EQ(r.exit_code, 1) << r.output;
+    EXPECT_NE(r.output.find("srun started 4 tasks without an MPI plugin"), std::string::npos)
+        << r.output;
 }

@@ -202,8 +202,9 @@ void MpiCluster::check_heartbeats() {
     m_last_check = now;
     for (int r = 0; r < m_size; ++r) {
         if (r == m_rank || (m_rank != 0 && r != 0)) continue;
-        // A long message on its way counts as news, for as long as 10 MB/s would take.
-        if (m_incoming.request != MPI_REQUEST_NULL && m_incoming.source == r &&
+        // While a long message arrives (for as long as 10 MB/s would take) this rank reads no
+        // other: its sender's and everyone's silence is no news.
+        if (m_incoming.request != MPI_REQUEST_NULL &&
             now - m_incoming.started < m_timeout + double(m_incoming.data.size()) / 1e7)
             continue;
         if (now - m_last_seen[r] > m_timeout)

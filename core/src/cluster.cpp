@@ -50,7 +50,8 @@ std::unique_ptr<Cluster> &instance() {
 
 /// The launcher's process count, 0 when the environment names none.
 int launcher_size() {
-    for (const char *name : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "PMIX_SIZE", "SLURM_NTASKS"})
+    for (const char *name :
+         {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "PMIX_SIZE", "SLURM_STEP_NUM_TASKS"})
         if (const char *v = std::getenv(name)) return std::atoi(v);
     return 0;
 }
@@ -67,6 +68,12 @@ void start_cluster() {
     std::unique_ptr<Cluster> &c = instance();
     if (c) return;
     if (!launched_by_mpi()) {
+        // srun without an MPI plugin starts its tasks with no PMI: each would render the whole
+        // image to the same file.
+        if (launcher_size() > 1)
+            fail("srun started {} tasks without an MPI plugin, so each would render the whole "
+                 "image: run srun --mpi=pmix (or pmi2)",
+                 launcher_size());
         c = std::make_unique<LocalCluster>();
         return;
     }
