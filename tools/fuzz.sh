@@ -183,7 +183,7 @@ for t in "${targets[@]}"; do
   [ "$t" = load_dict ] && keep_going=()
   "${run[@]}" "$work/corpus" "${options[@]}" "${keep_going[@]}" -max_total_time="$seconds" \
     >"$work/log.txt" 2>&1 || true
-  execs=$(grep -o '^#[0-9]*' "$work/log.txt" | tail -1 | tr -d '#')
+  execs=$(grep -aoE '^#[0-9]+' "$work/log.txt" | tail -1 | tr -d '#')
   found=$(find "$work" -maxdepth 1 \( -name 'crash-*' -o -name 'leak-*' -o -name 'oom-*' \
     -o -name 'timeout-*' \) | wc -l)
   echo "fuzz: $t: $seconds s, ${execs:-0} executions, $found finding(s) (see $work)" |
