@@ -79,6 +79,7 @@ TEST(Cluster, SrunWithoutAnMpiPluginIsRefused) {
             " -o " + test::write_temp("srun.exr", ""),
         "SLURM_STEP_NUM_TASKS=4 ");
     EXPECT_EQ(r.exit_code, 1) << r.output;
-    EXPECT_NE(r.output.find("srun started 4 tasks without an MPI plugin"), std::string::npos)
+    EXPECT_NE(r.output.find("srun started its tasks without an MPI plugin"), std::string::npos)
         << r.output;
+    EXPECT_NE(r.output.find("(launched as 4 processes)"), std::string::npos) << r.output;
 }

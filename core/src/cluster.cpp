@@ -67,28 +67,22 @@ bool launched_by_mpi() {
 void start_cluster() {
     std::unique_ptr<Cluster> &c = instance();
     if (c) return;
-    if (!launched_by_mpi()) {
-        // srun without an MPI plugin starts its tasks with no PMI: each would render the whole
-        // image to the same file.
-        if (launcher_size() > 1)
-            fail("srun started {} tasks without an MPI plugin, so each would render the whole "
-                 "image: run srun --mpi=pmix (or pmi2)",
-                 launcher_size());
+    // One process, unless the launcher started several that it did not connect: each would
+    // render the whole image to the same file.
+    auto alone = [&](const char *several) {
+        if (launcher_size() > 1) fail("{} (launched as {} processes)", several, launcher_size());
         c = std::make_unique<LocalCluster>();
-        return;
-    }
+    };
+    if (!launched_by_mpi())
+        return alone("srun started its tasks without an MPI plugin, so each would render the "
+                     "whole image: run srun --mpi=pmix (or pmi2)");
     Dl_info info{};
     dladdr(reinterpret_cast<void *>(&start_cluster), &info);
     fs::path file =
         fs::path(info.dli_fname ? info.dli_fname : "").parent_path() / "libradiant-mpi.so";
-    if (!fs::exists(file)) {
-        if (launcher_size() > 1)
-            fail("radiant was built without MPI (RADIANT_MPI=OFF) but runs as one of {} MPI "
-                 "processes, which would each render the whole image",
-                 launcher_size());
-        c = std::make_unique<LocalCluster>();
-        return;
-    }
+    if (!fs::exists(file))
+        return alone("radiant was built without MPI (RADIANT_MPI=OFF), so each MPI process would "
+                     "render the whole image");
     // RTLD_GLOBAL: Open MPI loads its own components, which look for libmpi's symbols.
     void *handle = dlopen(file.c_str(), RTLD_NOW | RTLD_GLOBAL);
     if (!handle) fail("cannot load the MPI module '{}': {}", file.string(), dlerror());
