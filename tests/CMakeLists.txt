@@ -103,8 +103,9 @@ set_target_properties(test_roughdielectric_gain1pct PROPERTIES OUTPUT_NAME rough
 # mesh, the sphere, the cylinder and the disk with their tangents turned by 90 degrees, and
 # normalmap reading its green channel flipped.
 radiant_test_plugin(test_ply_tangent90 ${PROJECT_SOURCE_DIR}/plugins/shapes/ply.cpp
-  ${PROJECT_SOURCE_DIR}/plugins/shapes/ply_reader.cpp ${PROJECT_SOURCE_DIR}/plugins/shapes/mesh_file.cpp)
-target_link_libraries(test_ply_tangent90 PRIVATE radiant::core)
+  ${PROJECT_SOURCE_DIR}/plugins/shapes/ply_reader.cpp ${PROJECT_SOURCE_DIR}/plugins/shapes/ply_header.cpp
+  ${PROJECT_SOURCE_DIR}/plugins/shapes/mesh_file.cpp)
+target_link_libraries(test_ply_tangent90 PRIVATE radiant::core TBB::tbb)
 target_compile_definitions(test_ply_tangent90 PRIVATE RADIANT_PLUGIN_NAME="ply_tangent90"
   RADIANT_TEST_ROTATE_TANGENT)
 foreach(shape sphere cylinder disk)
@@ -204,6 +205,8 @@ radiant_test(test_hide_emitters)
 radiant_test(test_shapes)
 radiant_test(test_cylinder_instance)
 radiant_test(test_serialized)
+radiant_test(test_ply)
+target_link_libraries(test_ply PRIVATE TBB::tbb)
 radiant_test(test_spot_projector)
 target_link_libraries(test_serialized PRIVATE ZLIB::ZLIB)
 radiant_test(test_bsdfs)

@@ -2,75 +2,158 @@
 #include "radiant/logging.h"
 #include "radiant/warp.h"
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <atomic>
+
 namespace radiant {
 
 Mesh::Mesh(const Properties &props) : Shape(props) {}
 
+namespace {
+
+/// Faces per block of set_geometry's parallel pass: fixed, so that the area sum (added per
+/// block, then over the blocks in order) does not depend on the thread count.
+constexpr size_t FaceBlock = 1 << 16;
+
+template <typename F>
+void parallel_range(size_t n, size_t grain, F f) {
+    tbb::parallel_for(tbb::blocked_range<size_t>(0, n, grain),
+                      [&](const tbb::blocked_range<size_t> &r) { f(r.begin(), r.end()); });
+}
+
+/// The smallest index at which `bad(i)` holds, or n.
+template <typename F>
+size_t first_where(size_t n, F bad) {
+    std::atomic<size_t> first = n;
+    parallel_range(n, 1 << 16, [&](size_t lo, size_t hi) {
+        for (size_t i = lo; i < hi && i < first.load(std::memory_order_relaxed); ++i)
+            if (bad(i)) {
+                size_t seen = first.load();
+                while (i < seen && !first.compare_exchange_weak(seen, i)) {
+                }
+                return;
+            }
+    });
+    return first;
+}
+
+} // namespace
+
 void Mesh::set_geometry(TriangleMesh mesh, const Transform &to_world, bool flip_normals) {
     m_flip = flip_normals;
-    m_positions.resize(mesh.positions.size());
+    const size_t nv = mesh.positions.size();
+    // One spare vertex of capacity: Embree shares this buffer and loads 16 bytes at the last
+    // vertex (scene.cpp).
+    m_positions = {};
+    m_positions.reserve(nv + 1);
+    m_positions.resize(nv);
+    parallel_range(nv, 1 << 16, [&](size_t lo, size_t hi) {
+        for (size_t i = lo; i < hi; ++i) m_positions[i] = to_world.apply_point(mesh.positions[i]);
+    });
     // A non-finite vertex is a broken file, not a degenerate triangle: refuse it.
-    for (size_t i = 0; i < mesh.positions.size(); ++i) {
-        m_positions[i] = to_world.apply_point(mesh.positions[i]);
-        if (!all_finite(m_positions[i]))
-            fail("vertex {} is not finite ({}, {}, {}) in the mesh's own coordinates", i,
-                 mesh.positions[i].x, mesh.positions[i].y, mesh.positions[i].z);
-    }
+    if (size_t i = first_where(nv, [&](size_t i) { return !all_finite(m_positions[i]); }); i < nv)
+        fail("vertex {} is not finite ({}, {}, {}) in the mesh's own coordinates", i,
+             mesh.positions[i].x, mesh.positions[i].y, mesh.positions[i].z);
+    mesh.positions = {};
     if (!mesh.normals.empty()) {
-        if (mesh.normals.size() != mesh.positions.size())
-            fail("mesh has {} normals for {} vertices", mesh.normals.size(), mesh.positions.size());
-        m_normals.resize(mesh.normals.size());
-        for (size_t i = 0; i < mesh.normals.size(); ++i) {
-            Normal3f n = to_world.apply_normal(mesh.normals[i]);
-            float len = norm(n);
-            m_normals[i] = len > 0 && std::isfinite(len) ? n / len : Normal3f(0, 0, 0);
-        }
+        if (mesh.normals.size() != nv)
+            fail("mesh has {} normals for {} vertices", mesh.normals.size(), nv);
+        parallel_range(nv, 1 << 16, [&](size_t lo, size_t hi) {
+            for (size_t i = lo; i < hi; ++i) {
+                Normal3f n = to_world.apply_normal(mesh.normals[i]);
+                float len = norm(n);
+                mesh.normals[i] = len > 0 && std::isfinite(len) ? n / len : Normal3f(0, 0, 0);
+            }
+        });
     }
-    if (!mesh.uvs.empty() && mesh.uvs.size() != mesh.positions.size())
-        fail("mesh has {} texture coordinates for {} vertices", mesh.uvs.size(),
-             mesh.positions.size());
+    m_normals = std::move(mesh.normals);
+    if (!mesh.uvs.empty() && mesh.uvs.size() != nv)
+        fail("mesh has {} texture coordinates for {} vertices", mesh.uvs.size(), nv);
     m_uvs = std::move(mesh.uvs);
     const size_t faces = mesh.indices.size() / 3;
     for (const MeshAttribute &a : mesh.attributes)
         if ((a.channels != 1 && a.channels != 3) ||
-            a.values.size() != size_t(a.channels) * (a.per_face() ? faces : m_positions.size()))
+            a.values.size() != size_t(a.channels) * (a.per_face() ? faces : nv))
             fail("mesh attribute '{}' has {} values for {} {} of {} channel(s)", a.name,
-                 a.values.size(), a.per_face() ? faces : m_positions.size(),
-                 a.per_face() ? "faces" : "vertices", a.channels);
+                 a.values.size(), a.per_face() ? faces : nv, a.per_face() ? "faces" : "vertices",
+                 a.channels);
 
     // Keep only triangles that can be hit and sampled; Embree and the area table need that.
-    size_t dropped_area = 0;
-    std::vector<float> areas;
-    std::vector<size_t> kept;
-    m_indices.clear();
-    for (size_t f = 0; f + 2 < mesh.indices.size(); f += 3) {
-        uint32_t i0 = mesh.indices[f], i1 = mesh.indices[f + 1], i2 = mesh.indices[f + 2];
-        if (i0 >= m_positions.size() || i1 >= m_positions.size() || i2 >= m_positions.size())
-            fail("face {} has a vertex index out of range", f / 3);
-        Point3f p0 = m_positions[i0], p1 = m_positions[i1], p2 = m_positions[i2];
-        float area = 0.5f * norm(cross(p1 - p0, p2 - p0));
-        if (!(area > 0) || !std::isfinite(area)) {
-            ++dropped_area;
-            continue;
+    const uint32_t *idx = mesh.indices.data();
+    if (size_t f = first_where(faces,
+                               [&](size_t f) {
+                                   return idx[3 * f] >= nv || idx[3 * f + 1] >= nv ||
+                                          idx[3 * f + 2] >= nv;
+                               });
+        f < faces)
+        fail("face {} has a vertex index out of range", f);
+    struct Block {
+        double area = 0;
+        size_t dropped = 0;
+        BoundingBox box;
+    };
+    std::vector<Block> blocks((faces + FaceBlock - 1) / FaceBlock);
+    tbb::parallel_for(size_t(0), blocks.size(), [&](size_t b) {
+        Block &k = blocks[b];
+        for (size_t f = b * FaceBlock; f < std::min(faces, (b + 1) * FaceBlock); ++f) {
+            float area = triangle_area(idx + 3 * f);
+            if (!(area > 0) || !std::isfinite(area)) {
+                ++k.dropped;
+                continue;
+            }
+            k.area += area;
+            for (int c = 0; c < 3; ++c) k.box.expand(m_positions[idx[3 * f + c]]);
         }
-        m_indices.insert(m_indices.end(), {i0, i1, i2});
-        kept.push_back(f / 3);
-        areas.push_back(area);
-        m_bbox.expand(p0), m_bbox.expand(p1), m_bbox.expand(p2);
+    });
+    double total = 0;
+    size_t dropped = 0;
+    m_bbox = {};
+    for (const Block &k : blocks) {
+        total += k.area, dropped += k.dropped;
+        m_bbox.expand(k.box.lo), m_bbox.expand(k.box.hi);
     }
-    if (dropped_area > 0) warn("mesh: dropped {} triangle(s) with zero area", dropped_area);
-    m_area_distr = DiscreteDistribution(areas);
-    m_area = m_area_distr.sum();
+    m_area = float(total);
     m_attributes = std::move(mesh.attributes);
-    for (MeshAttribute &a : m_attributes) {
-        if (!a.per_face() || kept.size() == faces) continue;
-        std::vector<float> values;
-        values.reserve(kept.size() * a.channels);
-        for (size_t f : kept)
-            values.insert(values.end(), a.values.begin() + f * a.channels,
-                          a.values.begin() + (f + 1) * a.channels);
-        a.values = std::move(values);
+    if (dropped > 0) {
+        // Rare: compact the faces (and their attributes) in place, in order.
+        warn("mesh: dropped {} triangle(s) with zero area", dropped);
+        size_t kept = 0;
+        for (size_t f = 0; f < faces; ++f) {
+            float area = triangle_area(idx + 3 * f);
+            if (!(area > 0) || !std::isfinite(area)) continue;
+            std::copy_n(idx + 3 * f, 3, mesh.indices.begin() + 3 * kept);
+            for (MeshAttribute &a : m_attributes)
+                if (a.per_face())
+                    std::copy_n(a.values.begin() + f * a.channels, a.channels,
+                                a.values.begin() + kept * a.channels);
+            ++kept;
+        }
+        for (MeshAttribute &a : m_attributes)
+            if (a.per_face()) a.values.resize(kept * a.channels), a.values.shrink_to_fit();
+        mesh.indices.resize(3 * kept);
+        mesh.indices.shrink_to_fit();
     }
+    mesh.indices.resize(3 * (faces - dropped));
+    m_indices = std::move(mesh.indices);
+}
+
+float Mesh::triangle_area(const uint32_t *idx) const {
+    Point3f p0 = m_positions[idx[0]], p1 = m_positions[idx[1]], p2 = m_positions[idx[2]];
+    return 0.5f * norm(cross(p1 - p0, p2 - p0));
+}
+
+const DiscreteDistribution &Mesh::area_distribution() const {
+    std::call_once(m_area_once, [&] {
+        std::vector<float> areas(triangle_count());
+        parallel_range(areas.size(), 1 << 16, [&](size_t lo, size_t hi) {
+            for (size_t f = lo; f < hi; ++f) areas[f] = triangle_area(&m_indices[3 * f]);
+        });
+        m_area_distr = DiscreteDistribution(areas);
+    });
+    return m_area_distr;
 }
 
 namespace {
@@ -135,9 +218,9 @@ SurfaceInteraction Mesh::compute_surface_interaction(const Ray &ray, float t, ui
 
 PositionSample Mesh::sample_position(Point2f u) const {
     PositionSample ps;
-    if (m_area_distr.empty()) return ps;
+    if (!(m_area > 0)) return ps;
     float ux = u.x;
-    uint32_t prim = m_area_distr.sample(ux);
+    uint32_t prim = area_distribution().sample(ux);
     Point2f b = warp::square_to_uniform_triangle({ux, u.y});
     const uint32_t *idx = &m_indices[3 * prim];
     Point3f p0 = m_positions[idx[0]], p1 = m_positions[idx[1]], p2 = m_positions[idx[2]];

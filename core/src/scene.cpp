@@ -4,7 +4,6 @@
 #include <embree3/rtcore.h>
 
 #include <atomic>
-#include <cstring>
 #include <unordered_map>
 
 namespace radiant {
@@ -122,15 +121,14 @@ void Scene::Embree::attach(GeometrySet &set, const Shape &shape) {
             return;
         }
         geom = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
-        // Copies: Embree reads vertices with 16-byte loads past the last element.
-        auto *v = static_cast<float *>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0,
-                                                               RTC_FORMAT_FLOAT3, sizeof(Point3f),
-                                                               mesh->positions().size()));
-        std::memcpy(v, mesh->positions().data(), mesh->positions().size() * sizeof(Point3f));
-        auto *i = static_cast<uint32_t *>(
-            rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
-                                    3 * sizeof(uint32_t), mesh->triangle_count()));
-        std::memcpy(i, mesh->indices().data(), mesh->indices().size() * sizeof(uint32_t));
+        // Shared, not copied: the mesh keeps its buffers for the scene's life, and its vertex
+        // array has capacity for one more vertex, which Embree's 16-byte loads need.
+        rtcSetSharedGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
+                                   mesh->positions().data(), 0, sizeof(Point3f),
+                                   mesh->positions().size());
+        rtcSetSharedGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+                                   mesh->indices().data(), 0, 3 * sizeof(uint32_t),
+                                   mesh->triangle_count());
     } else if (const Shape *g = shape.instanced_group()) {
         geom = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_INSTANCE);
         rtcSetGeometryInstancedScene(geom, group(*g).scene);

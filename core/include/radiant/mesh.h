@@ -5,6 +5,8 @@
 #include "radiant/discrete.h"
 #include "radiant/shape.h"
 
+#include <mutex>
+
 namespace radiant {
 
 class Mesh : public Shape {
@@ -38,13 +40,21 @@ protected:
     void set_geometry(TriangleMesh mesh, const Transform &to_world, bool flip_normals);
 
 private:
+    /// The area of the triangle whose vertex indices start at `idx`.
+    float triangle_area(const uint32_t *idx) const;
+    /// The table that picks triangles by area, built on first use: only meshes that are
+    /// sampled (emitters, sensors, subsurface boundaries) pay its memory.
+    const DiscreteDistribution &area_distribution() const;
+
+    /// World-space vertices, with capacity for one more (Embree reads past the last).
     std::vector<Point3f> m_positions;
     std::vector<uint32_t> m_indices;
     std::vector<Normal3f> m_normals;
     std::vector<Point2f> m_uvs;
     /// Only meshes whose file has extra properties have any.
     std::vector<MeshAttribute> m_attributes;
-    DiscreteDistribution m_area_distr;
+    mutable std::once_flag m_area_once;
+    mutable DiscreteDistribution m_area_distr;
     BoundingBox m_bbox;
     float m_area = 0;
     bool m_flip = false;
