@@ -34,6 +34,15 @@ PhotonMap::PhotonMap(std::vector<PhotonRecord> records, uint64_t emitted)
     if (m_records.empty()) return;
     m_tree = std::make_unique<Tree>(3, *this, nanoflann::KDTreeSingleIndexAdaptorParams(8));
     m_tree->buildIndex();
+    // The records in the tree's order, so that a leaf's photons lie side by side: a lookup
+    // then reads a few cache lines instead of one per photon. The tree and its traversal are
+    // unchanged, so every lookup finds the same photons in the same order.
+    std::vector<PhotonRecord> ordered(m_records.size());
+    for (size_t i = 0; i < ordered.size(); ++i) {
+        ordered[i] = m_records[m_tree->vAcc[i]];
+        m_tree->vAcc[i] = uint32_t(i);
+    }
+    m_records = std::move(ordered);
 }
 
 size_t PhotonMap::index_bytes() const {
