@@ -46,6 +46,12 @@ DiscreteDistribution::DiscreteDistribution(const std::vector<float> &weights) {
 
 uint32_t DiscreteDistribution::sample(float &u) const {
     const uint32_t n = uint32_t(m_keep.size());
+    // One entry (one emitter, a one-triangle light) keeps its whole bucket: u comes back as
+    // the general path would give it.
+    if (n == 1) {
+        u = std::clamp(u, 0.f, 0.99999994f);
+        return 0;
+    }
     double x = double(u) * n;
     uint32_t i = std::min(uint32_t(x), n - 1);
     double f = std::clamp(x - i, 0.0, 1.0), keep = m_keep[i];

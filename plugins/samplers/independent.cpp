@@ -28,6 +28,12 @@ public:
         return float(h >> 40) * 0x1p-24f;
     }
 
+    /// Two numbers in one call, in next_1d's order (the base class makes two virtual calls).
+    Point2f next_2d() override {
+        float a = next_1d();
+        return {a, next_1d()};
+    }
+
 private:
     /// SplitMix64's finalizer: a bijective 64-bit mix with good avalanche.
     static uint64_t mix(uint64_t z) {
