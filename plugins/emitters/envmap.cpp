@@ -1,7 +1,8 @@
 // Environment map (Mitsuba 3 `envmap`): a latitude-longitude image around the scene, +Y up in
 // its local frame. Lookups follow Mitsuba's grid: texel (x, y) sits at u = (x + 0.5) / width
 // (wrapping around) and v = y / (height - 1), so the first and last rows are the poles; values
-// in between are bilinear. Sampling picks a cell of that grid by luminance times sin(theta).
+// in between are bilinear. Sampling picks a cell of that grid, then a point in it, with a
+// density that is the bilinear interpolation of luminance times sin(theta), as Mitsuba's warp.
 #include "radiant/discrete.h"
 #include "radiant/emitter.h"
 #include "radiant/plugin.h"
@@ -22,19 +23,19 @@ public:
         props.unsupported({"mis_compensation", "bitmap"});
         load(props, file, scale);
 
-        // One cell between each pair of grid rows and columns. A cell is sampled by its
-        // brightest corner, so that no part of the bilinear surface gets a tiny pdf.
+        // Sampling follows Mitsuba's warp: each grid point weighs luminance x sin(theta) of its
+        // row, and the density over a cell is the bilinear interpolation of its corners' weights
+        // (so it follows the bilinear lookup). Cells are picked by the mean of their corners.
+        m_weight.resize(m_texels.size());
+        for (int j = 0; j < m_h; ++j) {
+            float sin_theta = std::sin(Pi * float(j) / float(m_h - 1));
+            for (int i = 0; i < m_w; ++i)
+                m_weight[size_t(j) * m_w + i] = texel(i, j).luminance() * sin_theta;
+        }
         std::vector<float> marginal(static_cast<size_t>(m_h - 1));
         for (int j = 0; j + 1 < m_h; ++j) {
-            float sin_theta = std::sin(Pi * (j + 0.5f) / float(m_h - 1));
             std::vector<float> row(static_cast<size_t>(m_w));
-            for (int i = 0; i < m_w; ++i) {
-                float w = 0;
-                for (int dj = 0; dj < 2; ++dj)
-                    for (int di = 0; di < 2; ++di)
-                        w = std::max(w, texel(i + di, j + dj).luminance());
-                row[i] = w * sin_theta;
-            }
+            for (int i = 0; i < m_w; ++i) row[i] = corners(i, j).mean;
             m_rows.emplace_back(row);
             marginal[j] = m_rows.back().sum();
         }
@@ -54,7 +55,8 @@ public:
         float ux = u.x, uy = u.y;
         uint32_t j = m_marginal.sample(uy);
         uint32_t i = m_rows[j].sample(ux);
-        float gx = float(i) + ux, gy = float(j) + uy;
+        Point2f local = sample_bilinear(corners(i, j), {ux, uy});
+        float gx = float(i) + local.x, gy = float(j) + local.y;
         Point2f uv((gx + 0.5f) / float(m_w), gy / float(m_h - 1));
         if (uv.x >= 1) uv.x -= 1;
         ds.d = normalize(m_to_world.apply_vector(uv_to_dir(uv)));
@@ -135,7 +137,31 @@ private:
         return {std::min(gx, std::nextafter(float(m_w), 0.f)),
                 std::clamp(uv.y * float(m_h - 1), 0.f, float(m_h - 1))};
     }
-    /// Solid-angle density of sampling `uv` (uniform within each grid cell).
+    /// The weights at the corners of cell (i, j) (i wrapping around) and their mean.
+    struct Corners {
+        float v00, v10, v01, v11, mean;
+    };
+    Corners corners(int i, int j) const {
+        auto w = [&](int x, int y) { return m_weight[size_t(y) * m_w + size_t(x % m_w)]; };
+        Corners c{w(i, j), w(i + 1, j), w(i, j + 1), w(i + 1, j + 1), 0};
+        c.mean = 0.25f * (c.v00 + c.v10 + c.v01 + c.v11);
+        return c;
+    }
+    /// A point of [0, 1]^2 with density proportional to the bilinear interpolation of the
+    /// corners: y from its marginal, then x given y, each a linear density inverted exactly.
+    static Point2f sample_bilinear(const Corners &c, Point2f u) {
+        float y = sample_linear(c.v00 + c.v10, c.v01 + c.v11, u.y);
+        float x = sample_linear(c.v00 + (c.v01 - c.v00) * y, c.v10 + (c.v11 - c.v10) * y, u.x);
+        return {x, y};
+    }
+    /// t in [0, 1] with density proportional to (1 - t) a + t b, for a, b >= 0.
+    static float sample_linear(float a, float b, float u) {
+        if (std::abs(a - b) <= 1e-4f * (a + b)) return u;
+        float t = (a - std::sqrt(std::max((1 - u) * a * a + u * b * b, 0.f))) / (a - b);
+        return std::clamp(t, 0.f, 0.99999994f);
+    }
+    /// Solid-angle density of sampling `uv`: the cell's probability times the bilinear
+    /// density within it, over the lat-long map's Jacobian 2 pi^2 sin(theta).
     float pdf_uv_dir(Point2f uv) const {
         if (m_marginal.empty()) return 0;
         Point2f g = grid(uv);
@@ -143,7 +169,13 @@ private:
         uint32_t j = std::min(uint32_t(g.y), uint32_t(m_h - 2));
         float sin_theta = std::sin(uv.y * Pi);
         if (!(sin_theta > 0)) return 0;
-        float pdf_uv = m_marginal.pmf(j) * m_rows[j].pmf(i) * float(m_w * (m_h - 1));
+        Corners c = corners(int(i), int(j));
+        if (!(c.mean > 0)) return 0;
+        float x = g.x - float(i), y = g.y - float(j);
+        float bilinear =
+            (c.v00 * (1 - x) + c.v10 * x) * (1 - y) + (c.v01 * (1 - x) + c.v11 * x) * y;
+        float pdf_uv =
+            m_marginal.pmf(j) * m_rows[j].pmf(i) * (bilinear / c.mean) * float(m_w * (m_h - 1));
         return pdf_uv / (2 * Pi * Pi * sin_theta);
     }
     /// Texel (i, j), with i wrapping around.
@@ -159,6 +191,8 @@ private:
     }
 
     std::vector<Color> m_texels;
+    /// Sampling weight of each grid point: luminance x sin(theta).
+    std::vector<float> m_weight;
     std::vector<DiscreteDistribution> m_rows;
     DiscreteDistribution m_marginal;
     /// Sum of the texels' channel means weighted by sin(theta), for power().
