@@ -29,6 +29,7 @@ find_package(CLI11 CONFIG REQUIRED)
 find_package(fmt REQUIRED)
 find_package(assimp REQUIRED)
 find_package(ZLIB REQUIRED)
+find_package(PNG REQUIRED)
 find_package(Boost REQUIRED)
 
 # One set of warnings for every target of the project; radiant_apply_warnings (at the end)

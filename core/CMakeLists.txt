@@ -17,6 +17,7 @@ add_library(radiant-core SHARED
   src/mesh.cpp
   src/object.cpp
   src/parser.cpp
+  src/png_file.cpp
   src/plugin.cpp
   src/properties.cpp
   src/ray.cpp
@@ -41,10 +42,11 @@ set_target_properties(radiant-core PROPERTIES EXPORT_NAME core)
 target_compile_definitions(radiant-core PUBLIC RADIANT_VERSION="${PROJECT_VERSION}")
 target_link_libraries(radiant-core
   PUBLIC fmt::fmt
-  PRIVATE Boost::headers embree TBB::tbb pugixml::pugixml PkgConfig::OpenEXR ${CMAKE_DL_LIBS})
+  PRIVATE Boost::headers embree TBB::tbb pugixml::pugixml PkgConfig::OpenEXR PNG::PNG
+          ${CMAKE_DL_LIBS})
 
 # OpenImageIO (some 260 libraries) and OpenColorIO, loaded by image_io.cpp only when a file
-# other than EXR is read or written.
+# other than EXR or PNG is read, or an image is written display-referred.
 add_library(radiant-images MODULE src/image_module.cpp)
 # It takes radiant::Error from the libradiant-core that loaded it (linking the core here would
 # make the two depend on each other), and is built with the core.

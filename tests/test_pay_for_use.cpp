@@ -74,7 +74,7 @@ TEST(Needs, MeshesStoreNormalsAndUvsOnlyWhenTheFileHasThem) {
     EXPECT_FLOAT_EQ(bytes(true, true), 52.f); // face_normals drops the file's normals too
 }
 
-TEST(Needs, ImageLibrariesOnlyForFormatsOtherThanExr) {
+TEST(Needs, ImageLibrariesOnlyForFormatsOtherThanExrAndPng) {
     std::string file = test::write_temp("images.xml", test::scene_xml(R"(<shape type="sphere"/>
         <emitter type="constant"/>)",
                                                                       4, 1));
@@ -88,6 +88,18 @@ TEST(Needs, ImageLibrariesOnlyForFormatsOtherThanExr) {
     ASSERT_EQ(png.exit_code, 0) << png.output;
     EXPECT_NE(png.output.find("libOpenImageIO"), std::string::npos);
     EXPECT_NE(png.output.find("libOpenColorIO"), std::string::npos);
+    // A PNG texture is read with libpng alone.
+    std::string textured = test::write_temp(
+        "textured.xml", test::scene_xml(fmt::format(R"(<shape type="sphere"><bsdf type="diffuse">
+            <texture type="bitmap" name="reflectance"><string name="filename" value="{}"/>
+            </texture></bsdf></shape><emitter type="constant"/>)",
+                                                    dir + "/a.png"),
+                                        4, 1));
+    auto tex =
+        test::run_radiant("render " + textured + " -q -o " + dir + "/b.exr", "LD_DEBUG=files ");
+    ASSERT_EQ(tex.exit_code, 0) << tex.output;
+    EXPECT_NE(tex.output.find("libpng"), std::string::npos);
+    EXPECT_EQ(tex.output.find("libOpenImageIO"), std::string::npos);
 }
 
 TEST(Needs, MpiOnlyUnderAnMpiLauncher) {

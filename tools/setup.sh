@@ -9,7 +9,7 @@ cd "$(dirname "$0")/.."
 packages=(build-essential cmake ninja-build pkg-config
   libembree-dev libopenimageio-dev openimageio-tools libopenexr-dev libopencolorio-dev
   libtbb-dev libgtest-dev libpugixml-dev libcli11-dev libboost-dev libfmt-dev
-  libassimp-dev libnanoflann-dev libbenchmark-dev zlib1g-dev python3-venv python3-dev pybind11-dev
+  libassimp-dev libnanoflann-dev libbenchmark-dev zlib1g-dev libpng-dev python3-venv python3-dev pybind11-dev
   clang libclang-rt-14-dev libopenmpi-dev openmpi-bin)
 missing=()
 for p in "${packages[@]}"; do

@@ -1,9 +1,13 @@
-// Image files: EXR through OpenEXR here, the other formats through the OpenImageIO module.
+// Image files: EXR through OpenEXR and PNG through libpng here, the other formats through the
+// OpenImageIO module.
 #include "radiant/image_io.h"
 #include "exr_file.h"
 #include "image_module.h"
+#include "png_file.h"
 #include "radiant/error.h"
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <dlfcn.h>
@@ -17,7 +21,8 @@ namespace radiant {
 
 namespace {
 
-/// The OpenImageIO module, loaded on the first image that is not EXR.
+/// The OpenImageIO module, loaded on the first image that is neither EXR nor PNG (or on the
+/// first display-referred output).
 const ImageModule &image_module() {
     static const ImageModule *module = [] {
         Dl_info info{};
@@ -104,6 +109,10 @@ Image read_image(const fs::path &file) {
     try {
         if (file.extension() == ".exr")
             return without_library_messages([&] { return exr::read(file); });
+        std::string ext = file.extension().string();
+        std::transform(ext.begin(), ext.end(), ext.begin(),
+                       [](unsigned char c) { return std::tolower(c); });
+        if (ext == ".png") return png::read(file);
         return without_library_messages([&] { return image_module().read(file); });
     } catch (const Error &e) {
         throw Error(fmt::format("cannot read image '{}': {}", file.string(), e.message()));
