@@ -13,6 +13,10 @@ relMSE against the scene's committed reference, corrected by the reference's own
 between the two counts around the target (a '~' marks one extrapolated from the nearest count
 with error proportional to 1/time). Then scenes/cornell-box.xml as committed (256x256) is
 rendered at --cornell-spp for samples per second. The table (Markdown) goes to stdout and DIR.
+
+A second table splits each ratio into its two causes: over the sample counts of at least 64
+that both renderers reached, the geometric means of radiant's seconds over Mitsuba's (throughput)
+and of radiant's relMSE over Mitsuba's (the estimator's variance) at the same count.
 """
 import argparse
 import math
@@ -80,6 +84,16 @@ def time_to(rows, target):
     return t * max(e, 1e-12) / target, True
 
 
+def equal_spp(mine, theirs):
+    """Geometric means of the seconds and relMSE ratios at the counts (>= 64) both reached."""
+    other = {spp: (t, e) for spp, t, e in theirs}
+    pairs = [(t / other[spp][0], e / other[spp][1]) for spp, t, e in mine
+             if spp >= 64 and spp in other and t > 0 and e > 0 and other[spp][1] > 0]
+    if not pairs:
+        return "-", "-"
+    return tuple(f"{math.exp(np.mean(np.log([p[k] for p in pairs]))):.2f}" for k in (0, 1))
+
+
 def fmt(t):
     return f"{'~' if t[1] else ''}{t[0]:.3g}"
 
@@ -122,6 +136,9 @@ def main():
         [f"radiant/{v} at {t:g}" for t in TARGETS for v in ("scalar", "llvm")]
     lines = ["| " + " | ".join(head) + " |", "|" + " --- |" * len(head)]
     ratios = {(t, v): [] for t in TARGETS for v in ("scalar", "llvm")}
+    eq_head = ["scene", "seconds radiant/scalar", "relMSE radiant/scalar",
+               "seconds radiant/llvm", "relMSE radiant/llvm"]
+    eq_lines = ["| " + " | ".join(eq_head) + " |", "|" + " --- |" * len(eq_head)]
     for name in args.names or scenes:
         file, defines = scenes[name]
         rows = {"radiant": run_radiant(name, file, defines, args.budget, args.threads, out)}
@@ -137,10 +154,16 @@ def main():
                 rcells.append(f"{ratio:.2f}")
         lines.append("| " + " | ".join(cells + rcells) + " |")
         print(lines[-1], flush=True)
+        eq = [name]
+        for variant in VARIANTS:
+            eq += equal_spp(rows["radiant"], rows[variant])
+        eq_lines.append("| " + " | ".join(eq) + " |")
     geo = ["geometric mean"] + [""] * 6 + [
         f"{math.exp(np.mean(np.log(ratios[(t, v)]))):.2f}" for t in TARGETS
         for v in ("scalar", "llvm")]
     lines.append("| " + " | ".join(geo) + " |")
+    lines += ["", "At equal sample counts (geometric means over the counts >= 64 both reached):",
+              ""] + eq_lines
     rates = cornell_rate(args.cornell_spp, args.threads)
     lines += ["", f"scenes/cornell-box.xml (256x256, {args.cornell_spp} spp), samples/s:", ""]
     lines += [f"- {k}: {v / 1e6:.3f} M" for k, v in rates.items()]
