@@ -32,6 +32,9 @@ add_library(radiant-core SHARED
   src/warp.cpp
   src/xml_values.cpp)
 add_library(radiant::core ALIAS radiant-core)
+# Calls between the core's own functions (spawn_ray to offset_ray_origin, the warps) may be
+# inlined: nothing interposes the core's symbols.
+target_compile_options(radiant-core PRIVATE -fno-semantic-interposition)
 # include/ is the SDK that plugins see (installed); internal/ holds the scene loader and the
 # image comparison, which the program and the tests use but plugins do not.
 target_include_directories(radiant-core PUBLIC
