@@ -392,6 +392,38 @@ TEST(EmitterChi2, EnvironmentMap) {
         chi2("envmap rotated, unrotated pdf (wrong)", sampler(rotated, ref), env_pdf(plain), c));
 }
 
+// A dim map with a bright bottom (pole) row above a black one: sin(theta) at the pole is the
+// sine of the float nearest pi, slightly negative, which must give neither a negative cell
+// weight (that refused the map) nor a negative pdf next to the pole.
+TEST(EmitterChi2, EnvironmentMapBrightPoleRow) {
+    for (int height : {6, 7, 9, 16}) {
+        Image img;
+        img.width = 8, img.height = height;
+        img.channels = {"R", "G", "B"};
+        img.data.assign(size_t(img.width) * img.height * 3, 0.05f);
+        for (int x = 0; x < img.width; ++x)
+            for (int c = 0; c < 3; ++c)
+                img.pixel(x, height - 2)[c] = 0, img.pixel(x, height - 1)[c] = 5,
+                                      img.pixel(x, 1)[c] = 0.01f * float(x + 1);
+        std::filesystem::path file =
+            std::filesystem::path(test::write_temp("pole" + std::to_string(height) + ".exr", ""));
+        write_image(img, file);
+        Loaded l = load(envmap_xml(file.string()));
+        for (float gap : {1e-1f, 1e-2f, 1e-3f, 1e-4f, 1e-5f, 1e-6f})
+            for (float phi : {0.1f, 2.f, 4.f}) {
+                float theta = Pi - gap;
+                Vector3f d(std::sin(phi) * std::sin(theta), std::cos(theta),
+                           -std::cos(phi) * std::sin(theta));
+                EXPECT_GE(l.emitter->pdf_environment(d), 0.f) << height << " " << gap;
+            }
+        SurfaceInteraction ref = at({0, 0, 0});
+        std::string name = "envmap, bright pole row, height " + std::to_string(height);
+        expect_pass(chi2(
+            name.c_str(), sampler(l, ref),
+            [e = l.emitter](Vector3f d) { return e->pdf_environment(d); }, grid(40, 80)));
+    }
+}
+
 TEST(EmitterChi2, ConstantEnvironment) {
     Loaded l = load(R"(<emitter type="constant"><rgb name="radiance" value="0.5, 1, 2"/></emitter>
         <shape type="sphere"><float name="radius" value="0.5"/></shape>)");

@@ -183,3 +183,63 @@ TEST(Ply, BadIndexAndShortFilesFailAsRowByRow) {
         EXPECT_NE(std::string(e.what()).find("the file ends early"), std::string::npos) << e.what();
     }
 }
+
+TEST(Ply, ABlockOfDegenerateFacesLeavesTheBoxFinite) {
+    // 2^16 + 1 faces, the last (alone in its block of set_geometry's pass) of zero area.
+    PlyData d;
+    d.vertices = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+    for (size_t f = 0; f < (1u << 16) + 1; ++f) {
+        d.faces.push_back(f + 1 < (1u << 16) + 1 ? std::vector<int32_t>{0, 1, 2}
+                                                 : std::vector<int32_t>{0, 0, 1});
+        d.face_colors.push_back({0.5f, 0.5f, 0.5f});
+    }
+    auto s =
+        test::shape(fmt::format(R"(<shape type="ply"><string name="filename" value="{}"/></shape>)",
+                                write_ply(d, "degenerate_block.ply", "binary_little_endian")));
+    BoundingBox b = s->bbox();
+    EXPECT_EQ(b.lo.x, 0.f);
+    EXPECT_EQ(b.hi.x, 1.f);
+    EXPECT_EQ(b.hi.z, 0.f);
+}
+
+TEST(Ply, NormalsOfOnlySomeVertexElementsAreRefused) {
+    // Two vertex elements, only the second with normals: as row by row, the normals do not
+    // cover the vertices, which set_geometry reports.
+    std::string path = test::write_temp("two_vertex_elements.ply", "");
+    {
+        std::ofstream out(path, std::ios::binary);
+        out << "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\n"
+               "property float y\nproperty float z\nelement vertex 3\nproperty float x\n"
+               "property float y\nproperty float z\nproperty float nx\nproperty float ny\n"
+               "property float nz\nelement face 1\nproperty list uchar int vertex_indices\n"
+               "end_header\n";
+        for (int i = 0; i < 9; ++i) put(out, float(i % 3 == 0), false);
+        for (int i = 0; i < 18; ++i) put(out, float(i % 6 == 1), false);
+        put(out, uint8_t(3), false);
+        for (int32_t i : {0, 1, 2}) put(out, i, false);
+    }
+    try {
+        load(path);
+        ADD_FAILURE();
+    } catch (const Error &e) {
+        EXPECT_NE(std::string(e.what()).find("mesh has 3 normals for 6 vertices"),
+                  std::string::npos)
+            << e.what();
+    }
+}
+
+TEST(Ply, ALargeEmittingMeshRendersOnManyThreads) {
+    // The area table of an emitting mesh is built on first use, inside the render's tiles:
+    // with more triangles than one parallel block, that must neither deadlock nor differ
+    // between thread counts.
+    PlyData d = random_mesh(2000, 100000, false);
+    std::string path = write_ply(d, "emitting.ply", "binary_little_endian");
+    std::string xml = test::scene_xml(
+        fmt::format(
+            R"(<shape type="ply"><string name="filename" value="{}"/><emitter type="area"/></shape>
+           <shape type="sphere"><float name="radius" value="0.3"/></shape>)",
+            path),
+        8, 2);
+    Image one = test::render_string(xml, 1), four = test::render_string(xml, 4);
+    EXPECT_EQ(one.data, four.data);
+}

@@ -4,6 +4,7 @@
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
 
 #include <algorithm>
 #include <atomic>
@@ -113,7 +114,8 @@ void Mesh::set_geometry(TriangleMesh mesh, const Transform &to_world, bool flip_
     m_bbox = {};
     for (const Block &k : blocks) {
         total += k.area, dropped += k.dropped;
-        m_bbox.expand(k.box.lo), m_bbox.expand(k.box.hi);
+        // A block of degenerate faces only has an empty box (lo = Inf, hi = -Inf).
+        if (k.box.valid()) m_bbox.expand(k.box.lo), m_bbox.expand(k.box.hi);
     }
     m_area = float(total);
     m_attributes = std::move(mesh.attributes);
@@ -124,11 +126,13 @@ void Mesh::set_geometry(TriangleMesh mesh, const Transform &to_world, bool flip_
         for (size_t f = 0; f < faces; ++f) {
             float area = triangle_area(idx + 3 * f);
             if (!(area > 0) || !std::isfinite(area)) continue;
-            std::copy_n(idx + 3 * f, 3, mesh.indices.begin() + 3 * kept);
-            for (MeshAttribute &a : m_attributes)
-                if (a.per_face())
-                    std::copy_n(a.values.begin() + f * a.channels, a.channels,
-                                a.values.begin() + kept * a.channels);
+            if (kept != f) {
+                std::copy_n(idx + 3 * f, 3, mesh.indices.begin() + 3 * kept);
+                for (MeshAttribute &a : m_attributes)
+                    if (a.per_face())
+                        std::copy_n(a.values.begin() + f * a.channels, a.channels,
+                                    a.values.begin() + kept * a.channels);
+            }
             ++kept;
         }
         for (MeshAttribute &a : m_attributes)
@@ -148,8 +152,12 @@ float Mesh::triangle_area(const uint32_t *idx) const {
 const DiscreteDistribution &Mesh::area_distribution() const {
     std::call_once(m_area_once, [&] {
         std::vector<float> areas(triangle_count());
-        parallel_range(areas.size(), 1 << 16, [&](size_t lo, size_t hi) {
-            for (size_t f = lo; f < hi; ++f) areas[f] = triangle_area(&m_indices[3 * f]);
+        // Isolated: the first call comes from inside a render's tiles, and a thread waiting
+        // here must not take another tile that would enter this call_once again.
+        tbb::this_task_arena::isolate([&] {
+            parallel_range(areas.size(), 1 << 16, [&](size_t lo, size_t hi) {
+                for (size_t f = lo; f < hi; ++f) areas[f] = triangle_area(&m_indices[3 * f]);
+            });
         });
         m_area_distr = DiscreteDistribution(areas);
     });

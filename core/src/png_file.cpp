@@ -44,14 +44,18 @@ void on_error(png_structp png, png_const_charp message) {
 
 void on_warning(png_structp, png_const_charp) {}
 
-/// Decodes `src` into `d` (rows of 8- or 16-bit samples in the machine's byte order); false
+/// Decodes `src` into `d` (rows of 8- or 16-bit samples, little-endian); false
 /// with d.error set on failure. Nothing here may own a resource through a destructor.
 bool decode(Source &src, Decoded &d) {
     png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &d, on_error, on_warning);
     if (!png) return std::snprintf(d.error, sizeof d.error, "out of memory"), false;
     png_infop info = png_create_info_struct(png);
-    if (!info || setjmp(png_jmpbuf(png))) {
-        png_destroy_read_struct(&png, info ? &info : nullptr, nullptr);
+    if (!info) {
+        png_destroy_read_struct(&png, nullptr, nullptr);
+        return std::snprintf(d.error, sizeof d.error, "out of memory"), false;
+    }
+    if (setjmp(png_jmpbuf(png))) {
+        png_destroy_read_struct(&png, &info, nullptr);
         std::free(d.rows), std::free(d.pixels);
         d.rows = nullptr, d.pixels = nullptr;
         if (!d.error[0]) std::snprintf(d.error, sizeof d.error, "out of memory");
@@ -116,9 +120,8 @@ Image read(const std::filesystem::path &file) {
         for (size_t i = 0; i < n; ++i) img.data[i] = float(d.pixels[i]) * (1.0f / 255);
     } else {
         for (size_t i = 0; i < n; ++i) {
-            uint16_t v;
-            std::memcpy(&v, d.pixels + 2 * i, 2);
-            img.data[i] = float(v) * (1.0f / 65535);
+            const unsigned char *b = d.pixels + 2 * i;
+            img.data[i] = float(uint16_t(b[0] | b[1] << 8)) * (1.0f / 65535);
         }
     }
     img.metadata["radiant:source_format"] = d.bits == 8 ? "uint8" : "uint16";

@@ -28,7 +28,8 @@ public:
         // (so it follows the bilinear lookup). Cells are picked by the mean of their corners.
         m_weight.resize(m_texels.size());
         for (int j = 0; j < m_h; ++j) {
-            float sin_theta = std::sin(Pi * float(j) / float(m_h - 1));
+            // (sin of the float nearest pi is -8.7e-8: the last row's weight must be 0.)
+            float sin_theta = std::max(std::sin(Pi * float(j) / float(m_h - 1)), 0.f);
             for (int i = 0; i < m_w; ++i)
                 m_weight[size_t(j) * m_w + i] = texel(i, j).luminance() * sin_theta;
         }
@@ -155,9 +156,14 @@ private:
         return {x, y};
     }
     /// t in [0, 1] with density proportional to (1 - t) a + t b, for a, b >= 0.
+    /// The inverse of the CDF, (a - sqrt((1 - u) a^2 + u b^2)) / (a - b), written as
+    /// u (a + b) / (a + sqrt(...)) so that it does not cancel where a is close to b, with a and
+    /// b scaled to at most 1 so that their squares neither overflow nor underflow.
     static float sample_linear(float a, float b, float u) {
-        if (std::abs(a - b) <= 1e-4f * (a + b)) return u;
-        float t = (a - std::sqrt(std::max((1 - u) * a * a + u * b * b, 0.f))) / (a - b);
+        float m = std::max(a, b);
+        if (!(m > 0)) return u;
+        a /= m, b /= m;
+        float t = u * (a + b) / (a + std::sqrt((1 - u) * a * a + u * b * b));
         return std::clamp(t, 0.f, 0.99999994f);
     }
     /// Solid-angle density of sampling `uv`: the cell's probability times the bilinear

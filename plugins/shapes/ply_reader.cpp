@@ -160,14 +160,17 @@ struct Target {
     int indices = -1;
     std::vector<AttributeSource> sources;
     size_t first_attribute = 0;
+    /// Normals and uvs of earlier vertex elements (they append only where an element has
+    /// them, so that a mismatch is reported, as row by row).
+    size_t normal_base = 0, uv_base = 0;
 
     /// Sizes the mesh for `rows` rows of this element after the first `base` (vertices or
     /// triangles of earlier elements); the element's attributes hold its own rows only.
     void resize(TriangleMesh &m, size_t base, size_t rows) const {
         if (vertex) {
             m.positions.resize(base + rows);
-            if (has_normals) m.normals.resize(base + rows);
-            if (has_uvs) m.uvs.resize(base + rows);
+            if (has_normals) m.normals.resize(normal_base + rows);
+            if (has_uvs) m.uvs.resize(uv_base + rows);
         } else {
             m.indices.resize(3 * (base + rows));
         }
@@ -182,10 +185,11 @@ struct Target {
         if (vertex) {
             m.positions[n] = {float(get(pos[0])), float(get(pos[1])), float(get(pos[2]))};
             if (has_normals)
-                m.normals[n] = {float(get(nrm[0])), float(get(nrm[1])), float(get(nrm[2]))};
+                m.normals[normal_base + k] = {float(get(nrm[0])), float(get(nrm[1])),
+                                              float(get(nrm[2]))};
             if (has_uvs) {
                 float v = float(get(uv[1]));
-                m.uvs[n] = {float(get(uv[0])), flip_tex ? 1 - v : v};
+                m.uvs[uv_base + k] = {float(get(uv[0])), flip_tex ? 1 - v : v};
             }
         }
         for (size_t a = 0; a < sources.size(); ++a) {
@@ -297,6 +301,7 @@ TriangleMesh read_ply(const std::string &path, bool face_normals, bool flip_tex)
                 {"x", "y", "z", "nx", "ny", "nz", "u", "v", "texture_u", "texture_v", "s", "t"},
                 path);
             t.first_attribute = mesh.attributes.size();
+            t.normal_base = mesh.normals.size(), t.uv_base = mesh.uvs.size();
             for (const AttributeSource &s : t.sources)
                 mesh.attributes.push_back({s.name, int(s.props.size()), {}});
             size_t base = vertex ? mesh.positions.size() : mesh.indices.size() / 3;
