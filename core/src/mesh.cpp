@@ -91,6 +91,7 @@ void Mesh::set_geometry(TriangleMesh mesh, const Transform &to_world, bool flip_
                                });
         f < faces)
         fail("face {} has a vertex index out of range", f);
+    auto usable = [](float area) { return area > 0 && std::isfinite(area); };
     struct Block {
         double area = 0;
         size_t dropped = 0;
@@ -101,7 +102,7 @@ void Mesh::set_geometry(TriangleMesh mesh, const Transform &to_world, bool flip_
         Block &k = blocks[b];
         for (size_t f = b * FaceBlock; f < std::min(faces, (b + 1) * FaceBlock); ++f) {
             float area = triangle_area(idx + 3 * f);
-            if (!(area > 0) || !std::isfinite(area)) {
+            if (!usable(area)) {
                 ++k.dropped;
                 continue;
             }
@@ -124,8 +125,7 @@ void Mesh::set_geometry(TriangleMesh mesh, const Transform &to_world, bool flip_
         warn("mesh: dropped {} triangle(s) with zero area", dropped);
         size_t kept = 0;
         for (size_t f = 0; f < faces; ++f) {
-            float area = triangle_area(idx + 3 * f);
-            if (!(area > 0) || !std::isfinite(area)) continue;
+            if (!usable(triangle_area(idx + 3 * f))) continue;
             if (kept != f) {
                 std::copy_n(idx + 3 * f, 3, mesh.indices.begin() + 3 * kept);
                 for (MeshAttribute &a : m_attributes)
@@ -137,10 +137,10 @@ void Mesh::set_geometry(TriangleMesh mesh, const Transform &to_world, bool flip_
         }
         for (MeshAttribute &a : m_attributes)
             if (a.per_face()) a.values.resize(kept * a.channels), a.values.shrink_to_fit();
-        mesh.indices.resize(3 * kept);
-        mesh.indices.shrink_to_fit();
     }
+    // (Also drops indices past the last whole triangle.)
     mesh.indices.resize(3 * (faces - dropped));
+    if (dropped > 0) mesh.indices.shrink_to_fit();
     m_indices = std::move(mesh.indices);
 }
 

@@ -160,13 +160,13 @@ struct Target {
     int indices = -1;
     std::vector<AttributeSource> sources;
     size_t first_attribute = 0;
-    /// Normals and uvs of earlier vertex elements (they append only where an element has
-    /// them, so that a mismatch is reported, as row by row).
-    size_t normal_base = 0, uv_base = 0;
+    /// The vertices (or triangles) of earlier elements, and their normals and uvs (which
+    /// append only where an element has them, so that a mismatch is reported, as row by row).
+    size_t base = 0, normal_base = 0, uv_base = 0;
 
-    /// Sizes the mesh for `rows` rows of this element after the first `base` (vertices or
-    /// triangles of earlier elements); the element's attributes hold its own rows only.
-    void resize(TriangleMesh &m, size_t base, size_t rows) const {
+    /// Sizes the mesh for `rows` rows of this element after those of earlier elements; the
+    /// element's attributes hold its own rows only.
+    void resize(TriangleMesh &m, size_t rows) const {
         if (vertex) {
             m.positions.resize(base + rows);
             if (has_normals) m.normals.resize(normal_base + rows);
@@ -180,7 +180,7 @@ struct Target {
     /// Stores row `k` of the element (a vertex, or a triangle of a face), the mesh's vertex or
     /// triangle `base + k`, whose scalar values `get` gives.
     template <typename Get>
-    void store(TriangleMesh &m, size_t base, size_t k, Get get) const {
+    void store(TriangleMesh &m, size_t k, Get get) const {
         const size_t n = base + k;
         if (vertex) {
             m.positions[n] = {float(get(pos[0])), float(get(pos[1])), float(get(pos[2]))};
@@ -199,8 +199,8 @@ struct Target {
     }
 };
 
-/// Reads the element's rows one by one (any layout, ASCII too). `base` is the first row's index.
-void read_rows(ValueReader &r, const Element &e, const Target &t, TriangleMesh &m, size_t base) {
+/// Reads the element's rows one by one (any layout, ASCII too).
+void read_rows(ValueReader &r, const Element &e, const Target &t, TriangleMesh &m) {
     std::vector<double> row(e.props.size(), 0);
     std::vector<uint32_t> list;
     size_t k = 0;
@@ -208,27 +208,26 @@ void read_rows(ValueReader &r, const Element &e, const Target &t, TriangleMesh &
         read_row(r, e, row, list, t.indices);
         // Polygons become fans; each triangle carries its face's attributes.
         size_t copies = t.vertex ? 1 : list.size() >= 3 ? list.size() - 2 : 0;
-        t.resize(m, base, k + copies);
+        t.resize(m, k + copies);
         for (size_t c = 0; c < copies; ++c, ++k) {
             if (!t.vertex) {
-                uint32_t *tri = &m.indices[3 * (base + k)];
+                uint32_t *tri = &m.indices[3 * (t.base + k)];
                 tri[0] = list[0], tri[1] = list[c + 1], tri[2] = list[c + 2];
             }
-            t.store(m, base, k, [&](int p) { return row[p]; });
+            t.store(m, k, [&](int p) { return row[p]; });
         }
     }
 }
 
 /// Reads a binary element of fixed row size in parallel, or returns false (and leaves `m` as
 /// it was) where read_rows must: its rows differ in size, or one holds a bad vertex index.
-bool read_fixed_rows(ValueReader &r, const Element &e, const Target &t, TriangleMesh &m,
-                     size_t base) {
+bool read_fixed_rows(ValueReader &r, const Element &e, const Target &t, TriangleMesh &m) {
     std::optional<Layout> layout = fixed_layout(e, t.vertex ? 0 : 3);
     if (!layout || (layout->stride > 0 && e.count > r.left() / layout->stride)) return false;
     const unsigned char *data = r.pos();
     const Layout &l = *layout;
     const bool swap = r.swap();
-    t.resize(m, base, e.count);
+    t.resize(m, e.count);
     std::atomic<bool> irregular = false;
     for_rows(e.count, [&](size_t n) {
         const unsigned char *row = data + n * l.stride;
@@ -240,14 +239,14 @@ bool read_fixed_rows(ValueReader &r, const Element &e, const Target &t, Triangle
             for (int k = 0; k < 3 && ok; ++k) {
                 double v = decode(at + size_of(p.count_type) + k * size_of(p.type), p.type, swap);
                 ok = valid_index(v);
-                m.indices[3 * (base + n) + k] = ok ? uint32_t(v) : 0;
+                m.indices[3 * (t.base + n) + k] = ok ? uint32_t(v) : 0;
             }
             if (!ok) irregular.store(true, std::memory_order_relaxed);
         }
-        t.store(m, base, n, get);
+        t.store(m, n, get);
     });
     if (irregular) {
-        t.resize(m, base, 0);
+        t.resize(m, 0);
         return false;
     }
     r.seek(data + e.count * l.stride);
@@ -267,8 +266,8 @@ TriangleMesh read_ply(const std::string &path, bool face_normals, bool flip_tex)
             bool vertex = e.name == "vertex", face = e.name == "face";
             if (!vertex && !face) {
                 warn("mesh '{}': skipping PLY element '{}'", path, e.name);
-                std::optional<Layout> l = binary ? fixed_layout(e, 0) : std::nullopt;
                 if (e.props.empty()) continue;
+                std::optional<Layout> l = binary ? fixed_layout(e, 0) : std::nullopt;
                 if (l && e.count <= reader.left() / l->stride) {
                     reader.seek(reader.pos() + e.count * l->stride);
                     continue;
@@ -301,12 +300,11 @@ TriangleMesh read_ply(const std::string &path, bool face_normals, bool flip_tex)
                 {"x", "y", "z", "nx", "ny", "nz", "u", "v", "texture_u", "texture_v", "s", "t"},
                 path);
             t.first_attribute = mesh.attributes.size();
+            t.base = vertex ? mesh.positions.size() : mesh.indices.size() / 3;
             t.normal_base = mesh.normals.size(), t.uv_base = mesh.uvs.size();
             for (const AttributeSource &s : t.sources)
                 mesh.attributes.push_back({s.name, int(s.props.size()), {}});
-            size_t base = vertex ? mesh.positions.size() : mesh.indices.size() / 3;
-            if (!binary || !read_fixed_rows(reader, e, t, mesh, base))
-                read_rows(reader, e, t, mesh, base);
+            if (!binary || !read_fixed_rows(reader, e, t, mesh)) read_rows(reader, e, t, mesh);
         }
         return mesh;
     } catch (const Error &e) {
