@@ -421,6 +421,14 @@ TEST(EmitterChi2, EnvironmentMapBrightPoleRow) {
         expect_pass(chi2(
             name.c_str(), sampler(l, ref),
             [e = l.emitter](Vector3f d) { return e->pdf_environment(d); }, grid(40, 80)));
+        // The same samples against a pdf that leaves out the lat-long map's 1 / sin(theta).
+        std::string wrong = name + ", pdf without 1 / sin(theta) (wrong)";
+        expect_fail(chi2(
+            wrong.c_str(), sampler(l, ref),
+            [e = l.emitter](Vector3f d) {
+                return e->pdf_environment(d) * std::sqrt(std::max(0.f, 1 - d.y * d.y));
+            },
+            grid(40, 80)));
     }
 }
 
