@@ -1,4 +1,4 @@
-// Nanoseconds per BSDF sample, eval and pdf, through the plugin interface.
+// Nanoseconds per BSDF sample, eval, pdf and eval_pdf, through the plugin interface.
 #include "radiant/bsdf.h"
 #include "radiant/plugin_registry.h"
 
@@ -30,8 +30,10 @@ void bsdf(benchmark::State &state, const std::string &plugin, int op) {
             benchmark::DoNotOptimize(b->sample(ctx, si, 0.3f, {0.6f, float(i % 97) / 97}));
         else if (op == 1)
             benchmark::DoNotOptimize(b->eval(ctx, si, wos[i % wos.size()]));
-        else
+        else if (op == 2)
             benchmark::DoNotOptimize(b->pdf(ctx, si, wos[i % wos.size()]));
+        else
+            benchmark::DoNotOptimize(b->eval_pdf(ctx, si, wos[i % wos.size()]));
         ++i;
     }
 }
@@ -41,3 +43,10 @@ void bsdf(benchmark::State &state, const std::string &plugin, int op) {
 BENCHMARK_CAPTURE(bsdf, diffuse_sample, "diffuse", 0);
 BENCHMARK_CAPTURE(bsdf, diffuse_eval, "diffuse", 1);
 BENCHMARK_CAPTURE(bsdf, diffuse_pdf, "diffuse", 2);
+BENCHMARK_CAPTURE(bsdf, diffuse_eval_pdf, "diffuse", 3);
+BENCHMARK_CAPTURE(bsdf, roughconductor_eval, "roughconductor", 1);
+BENCHMARK_CAPTURE(bsdf, roughconductor_pdf, "roughconductor", 2);
+BENCHMARK_CAPTURE(bsdf, roughconductor_eval_pdf, "roughconductor", 3);
+BENCHMARK_CAPTURE(bsdf, principled_eval, "principled", 1);
+BENCHMARK_CAPTURE(bsdf, principled_pdf, "principled", 2);
+BENCHMARK_CAPTURE(bsdf, principled_eval_pdf, "principled", 3);

@@ -40,9 +40,9 @@ public:
             bs.pdf *= share;
             return {bs, weight};
         }
-        bs.pdf = mix(w, m_nested[0]->pdf(ctx, si, bs.wo), m_nested[1]->pdf(ctx, si, bs.wo));
+        auto [f, pdf] = blend(w, ctx, si, bs.wo);
+        bs.pdf = pdf;
         if (!(bs.pdf > 0)) return {bs, {}};
-        Color f = mix(w, m_nested[0]->eval(ctx, si, bs.wo), m_nested[1]->eval(ctx, si, bs.wo));
         return {bs, f / bs.pdf};
     }
 
@@ -54,7 +54,18 @@ public:
         return mix(weight_at(si), m_nested[0]->pdf(ctx, si, wo), m_nested[1]->pdf(ctx, si, wo));
     }
 
+    BSDFEvalPdf eval_pdf(const BSDFContext &ctx, const SurfaceInteraction &si,
+                         Vector3f wo) const override {
+        return blend(weight_at(si), ctx, si, wo);
+    }
+
 private:
+    BSDFEvalPdf blend(float w, const BSDFContext &ctx, const SurfaceInteraction &si,
+                      Vector3f wo) const {
+        BSDFEvalPdf a = m_nested[0]->eval_pdf(ctx, si, wo), b = m_nested[1]->eval_pdf(ctx, si, wo);
+        return {mix(w, a.value, b.value), mix(w, a.pdf, b.pdf)};
+    }
+
     float weight_at(const SurfaceInteraction &si) const {
         return std::clamp(m_weight->eval_1(si), 0.f, 1.f);
     }

@@ -49,6 +49,13 @@ public:
         return m_nested->pdf(ctx, si, wo) * opacity_at(si);
     }
 
+    BSDFEvalPdf eval_pdf(const BSDFContext &ctx, const SurfaceInteraction &si,
+                         Vector3f wo) const override {
+        float opacity = opacity_at(si);
+        auto [value, pdf] = m_nested->eval_pdf(ctx, si, wo);
+        return {value * opacity, pdf * opacity};
+    }
+
     /// What a volumetric shadow ray lets through: the holes, and the nested BSDF's own null
     /// transmission where the surface is opaque.
     Color eval_null_transmission(const SurfaceInteraction &si) const override {

@@ -132,18 +132,40 @@ public:
             bs.sampled_flags = GlossyReflection;
             if (!(bs.wo.z * wi.z > 0 && compatible(m, wi, bs.wo, true))) return {bs, {}};
         }
-        bs.pdf = pdf(ctx, si, bs.wo);
+        // One evaluation of the (possibly textured) parameters serves sampling, pdf and eval.
+        HalfVector h;
+        if (!half_vector(wi, bs.wo, h)) return {bs, {}};
+        bs.pdf = pdf_with(p, h, wi, bs.wo);
         if (!(bs.pdf > 0)) return {bs, {}};
-        return {bs, eval(ctx, si, bs.wo) / bs.pdf};
+        return {bs, eval_with(p, h, ctx, wi, bs.wo) / bs.pdf};
     }
 
     Color eval(const BSDFContext &ctx, const SurfaceInteraction &si, Vector3f wo) const override {
-        const Vector3f wi = si.wi;
         HalfVector h;
-        if (!half_vector(wi, wo, h)) return {};
+        if (!half_vector(si.wi, wo, h)) return {};
+        return eval_with(params(si), h, ctx, si.wi, wo);
+    }
+
+    float pdf(const BSDFContext &, const SurfaceInteraction &si, Vector3f wo) const override {
+        HalfVector h;
+        if (!half_vector(si.wi, wo, h)) return 0;
+        return pdf_with(params(si), h, si.wi, wo);
+    }
+
+    BSDFEvalPdf eval_pdf(const BSDFContext &ctx, const SurfaceInteraction &si,
+                         Vector3f wo) const override {
+        HalfVector h;
+        if (!half_vector(si.wi, wo, h)) return {};
+        Params p = params(si);
+        return {eval_with(p, h, ctx, si.wi, wo), pdf_with(p, h, si.wi, wo)};
+    }
+
+private:
+    /// eval with the parameters at the hit and the half vector of (wi, wo).
+    Color eval_with(const Params &p, const HalfVector &h, const BSDFContext &ctx, Vector3f wi,
+                    Vector3f wo) const {
         const Vector3f wh = h.wh;
         const bool front = wi.z > 0;
-        Params p = params(si);
         const float brdf = p.brdf(), bsdf = p.bsdf();
         MicrofacetDistribution distr = distribution(p);
         DielectricFresnel f = fresnel_dielectric(dot(wi, wh), m_eta);
@@ -177,13 +199,10 @@ public:
         return value;
     }
 
-    float pdf(const BSDFContext &, const SurfaceInteraction &si, Vector3f wo) const override {
-        const Vector3f wi = si.wi;
-        HalfVector h;
-        if (!half_vector(wi, wo, h)) return 0;
+    /// pdf with the parameters at the hit and the half vector of (wi, wo).
+    float pdf_with(const Params &p, const HalfVector &h, Vector3f wi, Vector3f wo) const {
         const Vector3f wh = h.wh;
         const bool front = wi.z > 0;
-        Params p = params(si);
         // `sample` gives nothing from inside an opaque surface (Mitsuba's pdf still does).
         if (!front && !(p.bsdf() > 0)) return 0;
         DielectricFresnel f = fresnel_dielectric(dot(wi, wh), m_eta);
@@ -212,7 +231,6 @@ public:
         return std::isfinite(pdf) ? pdf : 0;
     }
 
-private:
     Params params(const SurfaceInteraction &si) const {
         return {m_base_color->eval(si),  m_roughness->eval_1(si),      m_anisotropic->eval_1(si),
                 m_metallic->eval_1(si),  m_spec_trans->eval_1(si),     m_spec_tint->eval_1(si),

@@ -94,19 +94,37 @@ public:
             bs.sampled_flags = DiffuseTransmission;
         }
         bs.wo = wo * side;
-        bs.pdf = pdf(ctx, si, bs.wo);
+        // One evaluation of the (possibly textured) parameters serves sampling, pdf and eval.
+        bs.pdf = pdf_with(p, si, bs.wo);
         if (!(bs.pdf > 0)) return {bs, {}};
-        return {bs, eval(ctx, si, bs.wo) / bs.pdf};
+        return {bs, eval_with(p, si, bs.wo) / bs.pdf};
     }
 
     Color eval(const BSDFContext &, const SurfaceInteraction &si, Vector3f wo) const override {
         if (si.wi.z == 0) return {};
+        return eval_with(params(si), si, wo);
+    }
+
+    float pdf(const BSDFContext &, const SurfaceInteraction &si, Vector3f wo) const override {
+        if (si.wi.z == 0) return 0;
+        return pdf_with(params(si), si, wo);
+    }
+
+    BSDFEvalPdf eval_pdf(const BSDFContext &, const SurfaceInteraction &si,
+                         Vector3f wo) const override {
+        if (si.wi.z == 0) return {};
+        ThinParams p = params(si);
+        return {eval_with(p, si, wo), pdf_with(p, si, wo)};
+    }
+
+private:
+    /// eval with the parameters at `si` (cos(theta_i) non-zero).
+    Color eval_with(const ThinParams &p, const SurfaceInteraction &si, Vector3f wo) const {
         const float side = si.wi.z > 0 ? 1.f : -1.f;
         const Vector3f wi = si.wi * side, wo_t = wo * side;
         const float ci = wi.z, co = wo_t.z;
         if (co == 0) return {};
         const Vector3f wh = half_vector(wi, wo_t);
-        ThinParams p = params(si);
         Color value;
         if (p.spec_trans > 0) {
             float f = fresnel_dielectric(dot(wi, wh), p.eta).reflectance;
@@ -134,13 +152,12 @@ public:
         return value;
     }
 
-    float pdf(const BSDFContext &, const SurfaceInteraction &si, Vector3f wo) const override {
-        if (si.wi.z == 0) return 0;
+    /// pdf with the parameters at `si` (cos(theta_i) non-zero).
+    float pdf_with(const ThinParams &p, const SurfaceInteraction &si, Vector3f wo) const {
         const float side = si.wi.z > 0 ? 1.f : -1.f;
         const Vector3f wi = si.wi * side, wo_t = wo * side;
         const float co = wo_t.z;
         if (co == 0) return 0;
-        ThinParams p = params(si);
         ThinProbs prob = probabilities(p);
         float pdf = 0;
         if (m_spec_trans) {
@@ -159,7 +176,6 @@ public:
         return std::isfinite(pdf) ? pdf : 0;
     }
 
-private:
     /// A lobe parameter in [0, hi] that Mitsuba switches on only where the scene gives it as a
     /// texture or as a number other than 0; null otherwise.
     static std::shared_ptr<Texture> optional(const Properties &props, const char *name, float hi) {

@@ -41,6 +41,12 @@ public:
         return pdf_with(m_roughness.at(si), si, wo);
     }
 
+    BSDFEvalPdf eval_pdf(const BSDFContext &, const SurfaceInteraction &si,
+                         Vector3f wo) const override {
+        MicrofacetDistribution distr = m_roughness.at(si);
+        return {eval_with(distr, si, wo), pdf_with(distr, si, wo)};
+    }
+
 private:
     Color eval_with(const MicrofacetDistribution &distr, const SurfaceInteraction &si,
                     Vector3f wo) const {

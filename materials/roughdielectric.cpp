@@ -48,7 +48,10 @@ public:
             return {bs, m_transmittance->eval(si)};
         }
         // Sample the normals visible from wi's side; the microfacets face the macro normal.
-        Vector3f m = distribution(si, true).sample(cos_i > 0 ? si.wi : -si.wi, u);
+        // One lookup of the (possibly textured) roughness serves sampling, pdf and eval.
+        MicrofacetDistribution distr = m_roughness.at(si);
+        MicrofacetDistribution sampling = distr.for_sampling(cos_i);
+        Vector3f m = sampling.sample(cos_i > 0 ? si.wi : -si.wi, u);
         DielectricFresnel f = fresnel_dielectric(dot(si.wi, m), m_eta);
         if (u1 < f.reflectance) {
             bs.wo = reflect(si.wi, m);
@@ -60,18 +63,36 @@ public:
             bs.sampled_flags = GlossyTransmission;
             if (bs.wo.z * cos_i >= 0) return {bs, {}};
         }
-        bs.pdf = pdf(ctx, si, bs.wo);
+        bs.pdf = pdf_with(sampling, si, bs.wo);
         if (!(bs.pdf > 0)) return {bs, {}};
-        return {bs, eval(ctx, si, bs.wo) / bs.pdf};
+        return {bs, eval_with(distr, ctx, si, bs.wo) / bs.pdf};
     }
 
     Color eval(const BSDFContext &ctx, const SurfaceInteraction &si, Vector3f wo) const override {
+        if (si.wi.z == 0 || m_eta == 1) return {};
+        return eval_with(m_roughness.at(si), ctx, si, wo);
+    }
+
+    float pdf(const BSDFContext &, const SurfaceInteraction &si, Vector3f wo) const override {
+        if (si.wi.z == 0 || m_eta == 1) return 0;
+        return pdf_with(m_roughness.at(si).for_sampling(si.wi.z), si, wo);
+    }
+
+    BSDFEvalPdf eval_pdf(const BSDFContext &ctx, const SurfaceInteraction &si,
+                         Vector3f wo) const override {
+        if (si.wi.z == 0 || m_eta == 1) return {};
+        MicrofacetDistribution distr = m_roughness.at(si);
+        return {eval_with(distr, ctx, si, wo), pdf_with(distr.for_sampling(si.wi.z), si, wo)};
+    }
+
+private:
+    /// eval with the distribution at `si` (cos(theta_i) non-zero, eta not 1).
+    Color eval_with(const MicrofacetDistribution &distr, const BSDFContext &ctx,
+                    const SurfaceInteraction &si, Vector3f wo) const {
         float cos_i = si.wi.z, cos_o = wo.z;
-        if (cos_i == 0 || m_eta == 1) return {};
         bool reflected = cos_i * cos_o > 0;
         float eta = cos_i > 0 ? m_eta : 1 / m_eta;
         Vector3f m = half_vector(si.wi, wo, reflected, eta);
-        MicrofacetDistribution distr = distribution(si, false);
         float d = distr.D(m), g = distr.G(si.wi, wo, m);
         if (d == 0 || g == 0) return {};
         float fr = fresnel_dielectric(dot(si.wi, m), m_eta).reflectance;
@@ -84,9 +105,12 @@ public:
         return m_transmittance->eval(si) * std::abs(value);
     }
 
-    float pdf(const BSDFContext &, const SurfaceInteraction &si, Vector3f wo) const override {
+    /// pdf with the sampling distribution at `si` (cos(theta_i) non-zero, eta not 1): for
+    /// sampling without visible normals, Walter's trick widens the distribution by
+    /// 1.2 - 0.2 sqrt|cos(theta_i)| to lower the sample weights, as Mitsuba does.
+    float pdf_with(const MicrofacetDistribution &sampling, const SurfaceInteraction &si,
+                   Vector3f wo) const {
         float cos_i = si.wi.z, cos_o = wo.z;
-        if (cos_i == 0 || m_eta == 1) return 0;
         bool reflected = cos_i * cos_o > 0;
         float eta = cos_i > 0 ? m_eta : 1 / m_eta;
         Vector3f m = half_vector(si.wi, wo, reflected, eta);
@@ -98,23 +122,15 @@ public:
         float denom = dwi + eta * dwo;
         float jacobian = reflected ? 1 / (4 * dwo) : eta * eta * dwo / (denom * denom);
         float fr = fresnel_dielectric(dwi, m_eta).reflectance;
-        float p = distribution(si, true).pdf(cos_i > 0 ? si.wi : -si.wi, m);
+        float p = sampling.pdf(cos_i > 0 ? si.wi : -si.wi, m);
         return p * (reflected ? fr : 1 - fr) * std::abs(jacobian);
     }
 
-private:
     /// Walter's generalized half vector wi + eta wo (wi + wo for reflection), on the side of
     /// the macro normal.
     static Vector3f half_vector(Vector3f wi, Vector3f wo, bool reflected, float eta) {
         Vector3f m = normalize(wi + wo * (reflected ? 1 : eta));
         return m.z < 0 ? -m : m;
-    }
-
-    /// The distribution at this hit. For sampling without visible normals, Walter's trick
-    /// widens it by 1.2 - 0.2 sqrt|cos(theta_i)| to lower the sample weights, as Mitsuba does.
-    MicrofacetDistribution distribution(const SurfaceInteraction &si, bool for_sampling) const {
-        MicrofacetDistribution d = m_roughness.at(si);
-        return for_sampling ? d.for_sampling(si.wi.z) : d;
     }
 
     Roughness m_roughness;

@@ -49,6 +49,15 @@ public:
         return b->pdf(ctx, s, wo);
     }
 
+    BSDFEvalPdf eval_pdf(const BSDFContext &ctx, const SurfaceInteraction &si,
+                         Vector3f wo) const override {
+        const BSDF *b = side(si.wi.z);
+        if (!b) return {};
+        SurfaceInteraction s = si;
+        mirror(s, wo);
+        return b->eval_pdf(ctx, s, wo);
+    }
+
 private:
     /// The BSDF for light arriving with cosine `cos_wi`. A single BSDF serves both sides, wi on
     /// the surface included; with two, wi on the surface gets nothing (as in Mitsuba).

@@ -278,3 +278,72 @@ TEST(Textures, FloatAndColourParametersOfConductorsTakeTextures) {
     EXPECT_THROW(test::make_bsdf("roughconductor", R"(<float name="alpha_u" value="-0.1"/>)"),
                  Error);
 }
+
+namespace {
+
+/// A diffuse BSDF whose eval_pdf's density is one ulp high: the kind of drift a shared-work
+/// override could bring in.
+class OffByAnUlp final : public BSDF {
+public:
+    explicit OffByAnUlp(std::shared_ptr<BSDF> inner) : m_inner(std::move(inner)) {
+        m_flags = m_inner->flags();
+    }
+    WeightedBSDFSample sample(const BSDFContext &ctx, const SurfaceInteraction &si, float u1,
+                              Point2f u2) const override {
+        return m_inner->sample(ctx, si, u1, u2);
+    }
+    Color eval(const BSDFContext &ctx, const SurfaceInteraction &si, Vector3f wo) const override {
+        return m_inner->eval(ctx, si, wo);
+    }
+    float pdf(const BSDFContext &ctx, const SurfaceInteraction &si, Vector3f wo) const override {
+        return m_inner->pdf(ctx, si, wo);
+    }
+    BSDFEvalPdf eval_pdf(const BSDFContext &ctx, const SurfaceInteraction &si,
+                         Vector3f wo) const override {
+        auto [value, pdf] = m_inner->eval_pdf(ctx, si, wo);
+        return {value, std::nextafter(pdf, Inf)};
+    }
+
+private:
+    std::shared_ptr<BSDF> m_inner;
+};
+
+} // namespace
+
+// The overrides share texture lookups and copied or perturbed interactions between eval and
+// pdf; with textured parameters and nested BSDFs they must still return the two calls' bits,
+// in both transport modes.
+TEST(EvalPdf, IsEvalAndPdfBitForBitAndADriftIsCaught) {
+    auto tex = [](const std::string &name) {
+        return R"(<texture type="checkerboard")" + (name.empty() ? "" : " name=\"" + name + "\"") +
+               R"(><rgb name="color0" value="0.2"/><rgb name="color1" value="0.7"/></texture>)";
+    };
+    const std::vector<std::pair<std::string, std::string>> cases = {
+        {"diffuse", tex("reflectance")},
+        {"roughconductor", tex("alpha") + R"(<string name="distribution" value="ggx"/>)"},
+        {"roughconductor",
+         R"(<float name="alpha_u" value="0.05"/><float name="alpha_v" value="0.4"/>)"},
+        {"roughdielectric", tex("alpha")},
+        {"roughdielectric",
+         R"(<float name="alpha" value="0.3"/><boolean name="sample_visible" value="false"/>)"},
+        {"principled",
+         tex("base_color") + tex("roughness") + tex("metallic") +
+             R"(<float name="spec_trans" value="0.4"/><float name="clearcoat" value="0.5"/>)"},
+        {"principledthin",
+         tex("base_color") + tex("roughness") +
+             R"(<float name="spec_trans" value="0.5"/><float name="diff_trans" value="0.3"/>)"},
+        {"blendbsdf", tex("weight") + R"(<bsdf type="diffuse"/><bsdf type="roughconductor"/>)"},
+        {"mask", tex("opacity") + R"(<bsdf type="roughplastic"/>)"},
+        {"twosided", R"(<bsdf type="roughconductor"/><bsdf type="diffuse"/>)"},
+        {"bumpmap", tex("") + R"(<bsdf type="roughconductor"/>)"},
+        {"normalmap", R"(<rgb name="normalmap" value="0.6, 0.4, 0.9"/><bsdf type="principled"/>)"},
+    };
+    for (const auto &[type, params] : cases) {
+        auto bsdf = test::make_bsdf(type, params);
+        EXPECT_EQ(test::eval_pdf_mismatch(*bsdf), "") << type << params;
+        EXPECT_EQ(test::eval_pdf_mismatch(*bsdf, 200, {TransportMode::Importance}), "")
+            << type << params;
+    }
+    OffByAnUlp drift(test::make_bsdf("diffuse"));
+    EXPECT_NE(test::eval_pdf_mismatch(drift), "");
+}

@@ -143,6 +143,30 @@ double reciprocity_error(const BSDF &bsdf, int pairs, bool transmission, std::ui
     return worst;
 }
 
+std::string eval_pdf_mismatch(const BSDF &bsdf, int n, const BSDFContext &ctx) {
+    std::vector<float> cosines = test_cosines();
+    for (size_t i = 0, m = cosines.size(); i < m; ++i) cosines.push_back(-cosines[i]);
+    cosines.insert(cosines.end(), {1e-3f, -1e-7f});
+    // Equal floats, or NaN in both: eval_pdf must be the two calls, not a close value.
+    auto same = [](float a, float b) { return a == b || (std::isnan(a) && std::isnan(b)); };
+    Uniform u(23);
+    for (float ci : cosines) {
+        SurfaceInteraction si = local_interaction(ci, 2 * Pi * u());
+        for (int i = 0; i < n; ++i) {
+            Vector3f wo = direction(2 * u() - 1, 2 * Pi * u());
+            auto [value, pdf] = bsdf.eval_pdf(ctx, si, wo);
+            Color f = bsdf.eval(ctx, si, wo);
+            float p = bsdf.pdf(ctx, si, wo);
+            if (!same(value.r, f.r) || !same(value.g, f.g) || !same(value.b, f.b) || !same(pdf, p))
+                return fmt::format("cos_i {} wo ({}, {}, {}): eval_pdf ({}, {}, {}) pdf {}, eval "
+                                   "({}, {}, {}) pdf {}",
+                                   ci, wo.x, wo.y, wo.z, value.r, value.g, value.b, pdf, f.r, f.g,
+                                   f.b, p);
+        }
+    }
+    return "";
+}
+
 std::string find_bad_values(const BSDF &bsdf, const BSDFContext &ctx) {
     std::vector<float> cosines = {1, 0.5f, 1e-3f, 1e-7f, 0, -1e-7f, -0.5f, -1};
     Uniform u(17);

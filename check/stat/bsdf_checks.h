@@ -55,6 +55,11 @@ Color energy_albedo(const BSDF &bsdf, const SurfaceInteraction &si, int n, int &
 double reciprocity_error(const BSDF &bsdf, int pairs, bool transmission = false,
                          std::uint64_t seed = 9);
 
+/// Compares `eval_pdf` with `eval` and `pdf`, bit for bit, at `n` random directions over the
+/// sphere for each incident direction of test_cosines() (both sides) and two grazing ones;
+/// returns a description of the first difference, or "".
+std::string eval_pdf_mismatch(const BSDF &bsdf, int n = 200, const BSDFContext &ctx = {});
+
 /// Evaluates, samples and takes pdfs at grazing (cos 0 and 1e-7), back-facing, normal and
 /// random directions; returns a description of the first NaN, Inf or negative value, or "".
 std::string find_bad_values(const BSDF &bsdf, const BSDFContext &ctx = {});

@@ -79,6 +79,9 @@ std::vector<CheckResult> check_bsdf(const std::string &name, const PluginCheckOp
         out.push_back({"reciprocity f(wi, wo) = f(wo, wi)", "info",
                        fmt::format("max relative difference {:.3g}",
                                    reciprocity_error(*bsdf, 2000, transmits))});
+    std::string mismatch = eval_pdf_mismatch(*bsdf);
+    out.push_back({"eval_pdf = eval and pdf, bit for bit", pass_fail(mismatch.empty()),
+                   mismatch.empty() ? "all directions" : mismatch});
     std::string bad = find_bad_values(*bsdf);
     out.push_back({"no NaN, Inf or negative values (grazing, back-facing)", pass_fail(bad.empty()),
                    bad.empty() ? "none" : bad});

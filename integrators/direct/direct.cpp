@@ -54,14 +54,14 @@ public:
                 auto [ds, em_weight] = scene.sample_emitter_direction(si, sampler.next_2d(), true);
                 if (em_weight.is_black()) continue;
                 Vector3f wo = si.to_local(ds.d);
-                Color f = bsdf->eval(ctx, si, wo);
                 // Mitsuba 3.6 gives delta-light samples weight 1 instead of 1/emitter_samples,
                 // which counts point lights emitter_samples times; radiant averages them.
+                BSDFEvalPdf f = ds.delta || !NeeMis ? BSDFEvalPdf{bsdf->eval(ctx, si, wo), 0}
+                                                    : bsdf->eval_pdf(ctx, si, wo);
                 float w = ds.delta || !NeeMis
                               ? 1.f
-                              : mis_power_heuristic(ds.pdf * m_frac_lum,
-                                                    bsdf->pdf(ctx, si, wo) * m_frac_bsdf);
-                L += f * em_weight * (w / float(m_emitter_samples));
+                              : mis_power_heuristic(ds.pdf * m_frac_lum, f.pdf * m_frac_bsdf);
+                L += f.value * em_weight * (w / float(m_emitter_samples));
             }
         }
 

@@ -121,9 +121,12 @@ private:
         auto [ds, em_weight] = scene.sample_emitter_direction(si, sampler.next_2d(), true);
         if (em_weight.is_black()) return;
         Vector3f wo = si.to_local(ds.d);
-        Color f = bsdf.eval({}, si, wo);
-        float w = ds.delta || !NeeMis ? 1 : mis_power_heuristic(ds.pdf, bsdf_pdf(bsdf, si, wo));
-        L += beta * f * em_weight * w;
+        if (ds.delta || !NeeMis) {
+            L += beta * bsdf.eval({}, si, wo) * em_weight;
+            return;
+        }
+        auto [f, pdf] = eval_pdf(bsdf, si, wo);
+        L += beta * f * em_weight * mis_power_heuristic(ds.pdf, pdf);
     }
 
     static WeightedBSDFSample sample_bsdf(const BSDF &bsdf, const SurfaceInteraction &si, float u1,
@@ -137,8 +140,9 @@ private:
         return {bs, bsdf.eval({}, si, bs.wo) / bs.pdf};
     }
 
-    static float bsdf_pdf(const BSDF &bsdf, const SurfaceInteraction &si, Vector3f wo) {
-        return CosineSampling ? warp::square_to_cosine_hemisphere_pdf(wo) : bsdf.pdf({}, si, wo);
+    static BSDFEvalPdf eval_pdf(const BSDF &bsdf, const SurfaceInteraction &si, Vector3f wo) {
+        if (!CosineSampling) return bsdf.eval_pdf({}, si, wo);
+        return {bsdf.eval({}, si, wo), warp::square_to_cosine_hemisphere_pdf(wo)};
     }
 };
 

@@ -119,9 +119,9 @@ public:
                 auto [ds, emitted] = sample_emitter(scene, sampler, si, medium, channel);
                 if (!emitted.is_black()) {
                     Vector3f wo = si.to_local(ds.d);
-                    Color f = bsdf->eval(ctx, si, wo);
-                    float w = nee_mis(ds.pdf, ds.delta ? 0 : bsdf->pdf(ctx, si, wo));
-                    result += throughput * f * emitted * w;
+                    auto [f, pdf] = ds.delta ? BSDFEvalPdf{bsdf->eval(ctx, si, wo), 0}
+                                             : bsdf->eval_pdf(ctx, si, wo);
+                    result += throughput * f * emitted * nee_mis(ds.pdf, pdf);
                 }
             }
             float u1 = sampler.next_1d();

@@ -193,8 +193,9 @@ public:
                 EmitterPath e = sample_emitter(scene, sampler, si, medium, uni);
                 if (!e.emitted.is_black()) {
                     Vector3f wo = si.to_local(e.ds.d);
-                    Color f = bsdf->eval(ctx, si, wo);
-                    result += e.emitted * close(e, f, bsdf->pdf(ctx, si, wo));
+                    auto [f, pdf] = e.ds.delta ? BSDFEvalPdf{bsdf->eval(ctx, si, wo), 0}
+                                               : bsdf->eval_pdf(ctx, si, wo);
+                    result += e.emitted * close(e, f, pdf);
                 }
             }
             float u1 = sampler.next_1d();

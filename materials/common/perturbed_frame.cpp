@@ -88,4 +88,13 @@ float PerturbedFrameBSDF::pdf(const BSDFContext &ctx, const SurfaceInteraction &
     return m_nested->pdf(ctx, p, pwo);
 }
 
+BSDFEvalPdf PerturbedFrameBSDF::eval_pdf(const BSDFContext &ctx, const SurfaceInteraction &si,
+                                         Vector3f wo) const {
+    SurfaceInteraction p = perturbed(si);
+    Vector3f pwo = p.to_local(si.to_world(wo));
+    if (!(wo.z * pwo.z > 0)) return {};
+    auto [value, pdf] = m_nested->eval_pdf(ctx, p, pwo);
+    return {value * shadowing(wo.z, p, si), pdf};
+}
+
 } // namespace radiant

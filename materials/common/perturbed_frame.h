@@ -15,6 +15,8 @@ public:
                               Point2f u2) const override;
     Color eval(const BSDFContext &ctx, const SurfaceInteraction &si, Vector3f wo) const override;
     float pdf(const BSDFContext &ctx, const SurfaceInteraction &si, Vector3f wo) const override;
+    BSDFEvalPdf eval_pdf(const BSDFContext &ctx, const SurfaceInteraction &si,
+                         Vector3f wo) const override;
 
 protected:
     /// The perturbed normal, in `si`'s shading frame and not necessarily of unit length, and

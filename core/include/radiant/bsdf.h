@@ -53,6 +53,13 @@ struct WeightedBSDFSample {
     Color weight;
 };
 
+/// What `BSDF::eval_pdf` returns: `eval` and `pdf` of one direction.
+struct BSDFEvalPdf {
+    /// f(wi, wo) * |cos(theta_o)|.
+    Color value;
+    float pdf = 0;
+};
+
 class BSDF : public Object {
 public:
     static constexpr PluginKind Kind = PluginKind::BSDF;
@@ -65,6 +72,14 @@ public:
     virtual Color eval(const BSDFContext &ctx, const SurfaceInteraction &si, Vector3f wo) const = 0;
     /// Solid-angle density of `sample` producing `wo`; zero for delta lobes.
     virtual float pdf(const BSDFContext &ctx, const SurfaceInteraction &si, Vector3f wo) const = 0;
+    /// `eval` and `pdf` of the same direction in one call (Mitsuba's eval_pdf), as next-event
+    /// estimation needs both. The default makes the two calls; a plugin overrides it where they
+    /// share work (texture lookups, a copied or perturbed interaction), and must return what
+    /// they return, bit for bit.
+    virtual BSDFEvalPdf eval_pdf(const BSDFContext &ctx, const SurfaceInteraction &si,
+                                 Vector3f wo) const {
+        return {eval(ctx, si, wo), pdf(ctx, si, wo)};
+    }
     /// The fraction of light that passes straight on (wo = -wi) through the null lobe, which
     /// shadow rays of volumetric integrators cross (Mitsuba's eval_null_transmission); zero
     /// for BSDFs without one.
