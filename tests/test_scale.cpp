@@ -6,7 +6,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <limits>
 
 using namespace radiant;
 
@@ -83,4 +85,43 @@ TEST(Scale, ErrorBoundOffsetsAreScaleInvariantAndFixedEpsilonIsNot) {
         worst = std::min(worst, fraction_close(render_scaled(s), fixed_ref, 1e-3));
     set_ray_offset(RayOffset::ErrorBound);
     EXPECT_LT(worst, 0.999) << "a fixed epsilon should break scale invariance";
+}
+
+// offset_ray_origin moves each coordinate one float further from the surface, towards the side
+// of the outgoing direction, after adding the error bound: what std::nextafter gives, for
+// every sign of normal, direction and coordinate, zeros, denormals and the largest floats.
+TEST(Scale, RayOffsetStepsOneFloatAwayOnTheDirectionsSide) {
+    const float values[] = {0.f,
+                            -0.f,
+                            1e-40f,
+                            -1e-40f,
+                            1.5f,
+                            -1.5f,
+                            3e38f,
+                            -3e38f,
+                            1e-30f,
+                            -7.f,
+                            std::numeric_limits<float>::max()};
+    const float normals[] = {0.f, 0.6f, -0.8f, 1.f};
+    for (float x : values)
+        for (float y : values)
+            for (float nx : normals)
+                for (float ny : normals)
+                    for (float w : {1.f, -1.f}) {
+                        Point3f p(x, y, 2.5f);
+                        Normal3f n(nx, ny, 0.f);
+                        Vector3f err(0.f, 0.f, 0.f), d(w, w, w);
+                        Point3f o = offset_ray_origin(p, err, n, d);
+                        Normal3f side = dot(d, n) < 0 ? -n : n;
+                        for (int i = 0; i < 3; ++i) {
+                            // The error bound is zero here, so the offset adds a zero of side[i]'s
+                            // sign.
+                            float expect = p[i] + side[i] * 0.f;
+                            if (side[i] != 0)
+                                expect = std::nextafter(expect, side[i] > 0 ? Inf : -Inf);
+                            EXPECT_EQ(std::bit_cast<uint32_t>(o[i]),
+                                      std::bit_cast<uint32_t>(expect))
+                                << "axis " << i << " p " << p[i] << " n " << n[i] << " w " << w;
+                        }
+                    }
 }

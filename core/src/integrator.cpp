@@ -343,11 +343,4 @@ MonteCarloIntegrator::MonteCarloIntegrator(const Properties &props) {
     m_hide_emitters = props.get_bool("hide_emitters", false);
 }
 
-float mis_power_heuristic(float a, float b) {
-    if (!(a > 0)) return 0;
-    if (!std::isfinite(a)) return std::isfinite(b) ? 1.f : 0.f;
-    float r = b / a;
-    return 1 / (1 + r * r);
-}
-
 } // namespace radiant

@@ -8,6 +8,7 @@
 #include "radiant/ray.h"
 
 #include <atomic>
+#include <cmath>
 #include <cstdint>
 #include <functional>
 #include <string>
@@ -207,7 +208,12 @@ protected:
 /// Power heuristic a^2 / (a^2 + b^2), from the ratio so that huge pdfs (a sample towards an
 /// emitter's own plane) cannot overflow into inf / inf: 1 for an infinite `a` against a finite
 /// `b`, and 0 where the weight is undefined (both infinite), as Mitsuba 3 zeroes a weight that
-/// is not finite.
-float mis_power_heuristic(float a, float b);
+/// is not finite. Inline: it runs at every light sample and emitter hit of every path.
+inline float mis_power_heuristic(float a, float b) {
+    if (!(a > 0)) return 0;
+    if (!std::isfinite(a)) return std::isfinite(b) ? 1.f : 0.f;
+    float r = b / a;
+    return 1 / (1 + r * r);
+}
 
 } // namespace radiant
