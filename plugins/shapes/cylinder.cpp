@@ -68,9 +68,12 @@ public:
         double a = d.x * d.x + d.y * d.y;
         if (!(a > 0)) return Inf; // parallel to the axis: never crosses the wall
         // The quadratic from the ray's closest approach to the axis (as in the sphere), which
-        // avoids cancellation for thin cylinders far away.
+        // avoids cancellation for thin cylinders far away. No std::hypot: glibc's correctly
+        // rounded one took as long as the rest of this function, and squares of coordinates
+        // that came from floats cannot overflow a double.
         double b = o.x * d.x + o.y * d.y;
-        double fx = o.x - d.x * (b / a), fy = o.y - d.y * (b / a), f = std::hypot(fx, fy);
+        double fx = o.x - d.x * (b / a), fy = o.y - d.y * (b / a);
+        double f = std::sqrt(fx * fx + fy * fy);
         double disc = a * (m_radius - f) * (m_radius + f);
         if (!(disc >= 0)) return Inf;
         double q = -(b + std::copysign(std::sqrt(disc), b));
