@@ -47,10 +47,16 @@ if(RADIANT_TESTS AND NOT RADIANT_FUZZ AND RADIANT_CLANGXX)
   add_test(NAME fuzz.clang_syntax
     COMMAND python3 ${PROJECT_SOURCE_DIR}/tools/clang_syntax.py ${CMAKE_BINARY_DIR})
   set_tests_properties(fuzz.clang_syntax PROPERTIES TIMEOUT 900)
-  add_test(NAME fuzz.sanitized_bad_inputs COMMAND test_bad_inputs --gtest_filter=Cases/*)
-  set_tests_properties(fuzz.sanitized_bad_inputs PROPERTIES FIXTURES_REQUIRED fuzz_clang
-    TIMEOUT 900 ENVIRONMENT
-    "RADIANT_TEST_BINARY=${RADIANT_FUZZ_BUILD_DIR}/bin/radiant;ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:fast_unwind_on_malloc=0;LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tools/lsan.supp:print_suppressions=0;UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1")
+  # Some cases load this build's test plugins (tests/plugins/bad, abi) into the clang program.
+  # In a build that is itself sanitized (the `sanitize` preset) those carry GCC's ASan runtime,
+  # which clang's refuses to share a process with; there test_bad_inputs' own Cases/* run the
+  # cases on that build's sanitized program instead.
+  if(NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
+    add_test(NAME fuzz.sanitized_bad_inputs COMMAND test_bad_inputs --gtest_filter=Cases/*)
+    set_tests_properties(fuzz.sanitized_bad_inputs PROPERTIES FIXTURES_REQUIRED fuzz_clang
+      TIMEOUT 900 ENVIRONMENT
+      "RADIANT_TEST_BINARY=${RADIANT_FUZZ_BUILD_DIR}/bin/radiant;ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:fast_unwind_on_malloc=0;LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tools/lsan.supp:print_suppressions=0;UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1")
+  endif()
   add_test(NAME fuzz.sanitized_hard_cases COMMAND ${fuzz_sh} --no-build --hard path volpath)
   set_tests_properties(fuzz.sanitized_hard_cases PROPERTIES FIXTURES_REQUIRED fuzz_clang
     TIMEOUT 900)
