@@ -56,8 +56,7 @@ public:
                 Vector3f wo = si.to_local(ds.d);
                 // Mitsuba 3.6 gives delta-light samples weight 1 instead of 1/emitter_samples,
                 // which counts point lights emitter_samples times; radiant averages them.
-                BSDFEvalPdf f = ds.delta || !NeeMis ? BSDFEvalPdf{bsdf->eval(ctx, si, wo), 0}
-                                                    : bsdf->eval_pdf(ctx, si, wo);
+                BSDFEvalPdf f = eval_for_light(*bsdf, ctx, si, wo, ds.delta || !NeeMis);
                 float w = ds.delta || !NeeMis
                               ? 1.f
                               : mis_power_heuristic(ds.pdf * m_frac_lum, f.pdf * m_frac_bsdf);

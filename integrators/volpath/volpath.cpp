@@ -119,8 +119,7 @@ public:
                 auto [ds, emitted] = sample_emitter(scene, sampler, si, medium, channel);
                 if (!emitted.is_black()) {
                     Vector3f wo = si.to_local(ds.d);
-                    auto [f, pdf] = ds.delta ? BSDFEvalPdf{bsdf->eval(ctx, si, wo), 0}
-                                             : bsdf->eval_pdf(ctx, si, wo);
+                    auto [f, pdf] = eval_for_light(*bsdf, ctx, si, wo, ds.delta);
                     result += throughput * f * emitted * nee_mis(ds.pdf, pdf);
                 }
             }

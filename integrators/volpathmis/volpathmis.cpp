@@ -193,8 +193,7 @@ public:
                 EmitterPath e = sample_emitter(scene, sampler, si, medium, uni);
                 if (!e.emitted.is_black()) {
                     Vector3f wo = si.to_local(e.ds.d);
-                    auto [f, pdf] = e.ds.delta ? BSDFEvalPdf{bsdf->eval(ctx, si, wo), 0}
-                                               : bsdf->eval_pdf(ctx, si, wo);
+                    auto [f, pdf] = eval_for_light(*bsdf, ctx, si, wo, e.ds.delta);
                     result += e.emitted * close(e, f, pdf);
                 }
             }
