@@ -201,17 +201,20 @@ private:
     /// Both roots of the ray-sphere quadratic, in increasing order.
     bool solve(const Ray &ray, double &t0, double &t1) const {
         Vector3d o = Vector3d(ray.o) - m_center, d(ray.d);
-        double a = dot(d, d), b = dot(o, d), c = dot(o, o) - m_radius * m_radius;
+        double a = dot(d, d), b = dot(o, d), r2 = m_radius * m_radius, c = dot(o, o) - r2;
         if (!(a > 0)) return false;
+        double inv_a = 1 / a;
         // b^2 - a c from the ray's closest approach to the center, which avoids the
         // cancellation of the textbook form when the sphere is small and far away
-        // (Haines et al., Ray Tracing Gems, ch. 7).
-        double f = norm(o - d * (b / a));
-        double disc = a * (m_radius - f) * (m_radius + f);
+        // (Haines et al., Ray Tracing Gems, ch. 7). r^2 - |f|^2 is as accurate as the
+        // factored (r - |f|)(r + |f|), whose |f| is itself a rounded square root, and takes
+        // one square root less.
+        Vector3d f = o - d * (b * inv_a);
+        double disc = a * (r2 - dot(f, f));
         if (!(disc >= 0)) return false;
         double q = -(b + std::copysign(std::sqrt(disc), b));
         if (q == 0) return false; // tangent at the origin: nothing beyond it
-        t0 = c / q, t1 = q / a;
+        t0 = c / q, t1 = q * inv_a;
         if (t0 > t1) std::swap(t0, t1);
         return true;
     }
