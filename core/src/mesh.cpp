@@ -150,6 +150,7 @@ float Mesh::triangle_area(const uint32_t *idx) const {
 }
 
 const DiscreteDistribution &Mesh::area_distribution() const {
+    if (m_area_ready.load(std::memory_order_acquire)) return m_area_distr;
     std::call_once(m_area_once, [&] {
         std::vector<float> areas(triangle_count());
         // Isolated: the first call comes from inside a render's tiles, and a thread waiting
@@ -160,6 +161,7 @@ const DiscreteDistribution &Mesh::area_distribution() const {
             });
         });
         m_area_distr = DiscreteDistribution(areas);
+        m_area_ready.store(true, std::memory_order_release);
     });
     return m_area_distr;
 }

@@ -5,6 +5,7 @@
 #include "radiant/discrete.h"
 #include "radiant/shape.h"
 
+#include <atomic>
 #include <mutex>
 
 namespace radiant {
@@ -54,6 +55,9 @@ private:
     /// Only meshes whose file has extra properties have any.
     std::vector<MeshAttribute> m_attributes;
     mutable std::once_flag m_area_once;
+    /// Set once the table exists: every light sample checks it, and std::call_once costs a
+    /// pthread_once call and four thread-local accesses each time.
+    mutable std::atomic<bool> m_area_ready{false};
     mutable DiscreteDistribution m_area_distr;
     BoundingBox m_bbox;
     float m_area = 0;
