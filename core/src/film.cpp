@@ -24,6 +24,13 @@ bool ImageBlock::weights(Point2f pos, int &x0, int &x1, int &y0, int &y1, float 
     x0 = std::max(x0, m_ox - m_border), x1 = std::min(x1, m_ox + m_w + m_border - 1);
     y0 = std::max(y0, m_oy - m_border), y1 = std::min(y1, m_oy + m_h + m_border - 1);
     if (x1 - x0 >= 32 || y1 - y0 >= 32 || x1 < x0 || y1 < y0) return false;
+    // The offsets of the pixels in range lie within the radius, also once rounded (rounding
+    // is monotonic and the radius is a float), so a constant filter weighs each by 1.
+    if (m_filter->is_constant()) {
+        std::fill(wx, wx + (x1 - x0 + 1), 1.f);
+        std::fill(wy, wy + (y1 - y0 + 1), 1.f);
+        return true;
+    }
     for (int x = x0; x <= x1; ++x) wx[x - x0] = m_filter->eval(x + 0.5f - pos.x);
     for (int y = y0; y <= y1; ++y) wy[y - y0] = m_filter->eval(y + 0.5f - pos.y);
     return true;

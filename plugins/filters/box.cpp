@@ -8,7 +8,10 @@ namespace radiant {
 
 class BoxFilter final : public ReconstructionFilter {
 public:
-    explicit BoxFilter(const Properties &) { m_radius = 0.5f; }
+    explicit BoxFilter(const Properties &) {
+        m_radius = 0.5f;
+        m_constant = true; // eval is 1 for every |x| <= radius
+    }
     float eval(float x) const override { return std::abs(x) <= 0.5f ? 1.f : 0.f; }
 };
 
