@@ -6,6 +6,22 @@
 
 namespace radiant {
 
+namespace {
+
+// floor and ceil through truncation, exact for the |v| < 2^31 of pixel coordinates: without
+// SSE4.1's roundss, std::floor and std::ceil are a dozen instructions each, and a sample's
+// pixel range takes four.
+int floor_int(float v) {
+    int t = int(v);
+    return t - (v < float(t));
+}
+int ceil_int(float v) {
+    int t = int(v);
+    return t + (v > float(t));
+}
+
+} // namespace
+
 ImageBlock::ImageBlock(int ox, int oy, int w, int h, const ReconstructionFilter *filter,
                        bool moments, int aovs)
     : m_ox(ox), m_oy(oy), m_w(w), m_h(h), m_aovs(aovs), m_filter(filter) {
@@ -19,8 +35,8 @@ bool ImageBlock::weights(Point2f pos, int &x0, int &x1, int &y0, int &y1, float 
     // Pixel (i, j) has its centre at (i + 0.5, j + 0.5); the sample reaches every pixel whose
     // centre lies within the filter radius.
     float r = m_filter->radius();
-    x0 = int(std::ceil(pos.x - 0.5f - r)), x1 = int(std::floor(pos.x - 0.5f + r));
-    y0 = int(std::ceil(pos.y - 0.5f - r)), y1 = int(std::floor(pos.y - 0.5f + r));
+    x0 = ceil_int(pos.x - 0.5f - r), x1 = floor_int(pos.x - 0.5f + r);
+    y0 = ceil_int(pos.y - 0.5f - r), y1 = floor_int(pos.y - 0.5f + r);
     x0 = std::max(x0, m_ox - m_border), x1 = std::min(x1, m_ox + m_w + m_border - 1);
     y0 = std::max(y0, m_oy - m_border), y1 = std::min(y1, m_oy + m_h + m_border - 1);
     if (x1 - x0 >= 32 || y1 - y0 >= 32 || x1 < x0 || y1 < y0) return false;
