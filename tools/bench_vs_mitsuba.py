@@ -4,7 +4,8 @@
     .venv/bin/python tools/bench_vs_mitsuba.py [NAME...] [--budget 40] [--threads 2] [-o DIR]
 
 Each scene that Mitsuba renders with the integrator the file names (not !radiant-ref, !whitted
-or !integrator=... entries, nor !ref=... duplicates) is rendered at its list settings at doubling
+or !integrator=... entries, nor !ref=... duplicates; the NOT_TIMED ones below only when named)
+is rendered at its list settings at doubling
 sample counts, each count with a fresh seed, until a renderer has spent --budget seconds on it:
 radiant (`radiant converge`), Mitsuba scalar_rgb and Mitsuba llvm_ad_rgb (its kernels compiled by
 an untimed render at the same count first, so the timing excludes compilation). The error is the
@@ -34,6 +35,23 @@ ROOT = pathlib.Path(__file__).resolve().parent.parent
 RADIANT = ROOT / "build/bin/radiant"
 TARGETS = (1e-2, 1e-3)
 VARIANTS = ("scalar_rgb", "llvm_ad_rgb")
+
+
+# List scenes that the script renders only when named: their time to error measures no light
+# transport.
+NOT_TIMED = {
+    "radiancemeter": "one-pixel sensor",
+    "irradiancemeter": "one-pixel sensor",
+    "distant": "one-pixel sensor",
+    "filter-mitchell": "negative filter lobes",
+    "filter-catmullrom": "negative filter lobes",
+    "filter-lanczos": "negative filter lobes",
+}
+NOT_TIMED_WHY = (
+    "a one-pixel sensor renders in 0.1-2 ms, which is each renderer's per-call overhead "
+    "(llvm_ad_rgb's kernel launch alone is about 1.8 ms); with negative filter lobes neighbouring "
+    "pixels share samples of either sign, and the relMSE corrected by the reference's per-pixel "
+    "variance no longer falls steadily with time")
 
 
 def read_list():
@@ -72,9 +90,10 @@ def run_mitsuba(variant, name, file, defines, budget):
 
 
 def time_to(rows, target):
-    """Seconds to `target` relMSE, and whether it was extrapolated."""
+    """Seconds to `target` relMSE, and whether it was extrapolated. A count timed at 0 s (a
+    one-pixel sensor: the CSV's resolution is 0.1 ms) is no end of a log-log interpolation."""
     for i, (_, t, e) in enumerate(rows):
-        if e <= target and i > 0 and rows[i - 1][2] > target and e > 0:
+        if e <= target and i > 0 and rows[i - 1][2] > target and e > 0 and rows[i - 1][1] > 0:
             t0, e0 = rows[i - 1][1], rows[i - 1][2]
             f = math.log(e0 / target) / math.log(e0 / e)
             return math.exp(math.log(t0) + f * math.log(t / t0)), False
@@ -139,7 +158,7 @@ def main():
     eq_head = ["scene", "seconds radiant/scalar", "relMSE radiant/scalar",
                "seconds radiant/llvm", "relMSE radiant/llvm"]
     eq_lines = ["| " + " | ".join(eq_head) + " |", "|" + " --- |" * len(eq_head)]
-    for name in args.names or scenes:
+    for name in args.names or [n for n in scenes if n not in NOT_TIMED]:
         file, defines = scenes[name]
         rows = {"radiant": run_radiant(name, file, defines, args.budget, args.threads, out)}
         for variant in VARIANTS:
@@ -162,6 +181,9 @@ def main():
         f"{math.exp(np.mean(np.log(ratios[(t, v)]))):.2f}" for t in TARGETS
         for v in ("scalar", "llvm")]
     lines.append("| " + " | ".join(geo) + " |")
+    if not args.names:
+        skipped = ", ".join(f"{n} ({why})" for n, why in NOT_TIMED.items() if n in scenes)
+        lines += ["", f"Not timed unless named: {skipped}: {NOT_TIMED_WHY}."]
     lines += ["", "At equal sample counts (geometric means over the counts >= 64 both reached):",
               ""] + eq_lines
     rates = cornell_rate(args.cornell_spp, args.threads)
