@@ -2,7 +2,8 @@
 // 3.9.1's (its llvm variants, which make the references, evaluate the filter itself; its
 // scalar variants use a table looked up by floor, which differs by up to 5%), their radii,
 // parameters and errors. Their images are checked against Mitsuba in the reference scene
-// `filters`.
+// `filters`. The box's weights, which the film takes without calling the filter, equal the
+// calls' bit for bit.
 #include "common.h"
 #include "radiant/compare.h"
 #include "radiant/parser.h"
@@ -120,4 +121,46 @@ TEST(Filters, ReferenceScenesRejectTheWrongFilter) {
         CompareResult r = test::compare_with_reference(scene, {{"filter", filter}});
         EXPECT_FALSE(r.passed()) << scene << " with " << filter << ": " << r.summary();
     }
+}
+
+namespace {
+
+/// The box's weights by calls to eval, without the flag that lets the film skip them.
+class CalledBox final : public ReconstructionFilter {
+public:
+    CalledBox() { m_radius = 0.5f; }
+    float eval(float x) const override { return std::abs(x) <= 0.5f ? 1.f : 0.f; }
+};
+
+} // namespace
+
+TEST(Filters, BoxFastPathMatchesTheFilterCalls) {
+    // The film gives a box sample weight 1 in each pixel it reaches without calling eval
+    // (is_constant). Against the same filter without the flag: the same sums bit for bit, at
+    // pixel interiors, exact pixel boundaries (a sample there reaches both pixels), the ulps
+    // around them and the block's edges.
+    auto objs = load(R"(<rfilter type="box"/>)");
+    const ReconstructionFilter &box = *objs.sensor->film().filter();
+    ASSERT_TRUE(box.is_constant());
+    CalledBox called;
+    ASSERT_FALSE(called.is_constant());
+    ImageBlock fast(0, 0, 8, 8, &box, true), slow(0, 0, 8, 8, &called, true);
+    std::vector<float> coords;
+    for (float c : {0.f, 0.25f, 1.f, 2.5f, 3.f, 7.f, 7.75f, 8.f})
+        for (float d : {std::nextafter(c, -1.f), c, std::nextafter(c, 9.f)}) coords.push_back(d);
+    float v = 1;
+    for (float x : coords)
+        for (float y : coords) {
+            fast.put({x, y}, Color(v, 2 * v, 3 * v));
+            slow.put({x, y}, Color(v, 2 * v, 3 * v));
+            v += 0.125f;
+        }
+    ASSERT_EQ(fast.sums().size(), slow.sums().size());
+    EXPECT_TRUE(fast.sums() == slow.sums());
+    // The pixel range itself: a sample at x = 2 exactly reaches pixels 1 and 2.
+    ImageBlock edge(0, 0, 8, 8, &box, false);
+    edge.put({2.f, 4.5f}, Color(1.f));
+    EXPECT_EQ(edge.color_sum(1, 4)[0], 1.0);
+    EXPECT_EQ(edge.color_sum(2, 4)[0], 1.0);
+    EXPECT_EQ(edge.color_sum(3, 4)[0], 0.0);
 }
