@@ -1,6 +1,7 @@
 // Rays per second through radiant's ray path (Scene::ray_intersect with its surface
-// interaction, Scene::ray_test) on reference scenes, with camera rays and with rays bounced
-// once off the first hit; bench_embree.cpp traces the same rays through Embree alone.
+// interaction, Scene::ray_test, and Scene::ray_intersect_packet on scanline-ordered camera
+// rays) on reference scenes, with camera rays and with rays bounced once off the first hit;
+// bench_embree.cpp traces the same rays through Embree alone.
 #include "bench_scenes.h"
 
 #include <benchmark/benchmark.h>
@@ -24,6 +25,20 @@ void intersect(benchmark::State &state, const std::string &name, bool bounce, bo
         benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate);
 }
 
+void packet(benchmark::State &state, const std::string &name) {
+    bench::Loaded &l = bench::load(name);
+    constexpr int P = Scene::PacketSize;
+    const size_t packets = l.coherent.size() / P;
+    SurfaceInteraction hits[P];
+    size_t i = 0;
+    for (auto _ : state) {
+        l.scene->ray_intersect_packet(&l.coherent[P * (i++ % packets)], P, hits);
+        benchmark::DoNotOptimize(hits[0].t);
+    }
+    state.counters["rays/s"] =
+        benchmark::Counter(double(P) * double(state.iterations()), benchmark::Counter::kIsRate);
+}
+
 } // namespace
 
 #define RADIANT_RAY_BENCH(name, id)                                                                \
@@ -33,7 +48,8 @@ void intersect(benchmark::State &state, const std::string &name, bool bounce, bo
     BENCHMARK_CAPTURE(intersect, id##_bounce, name, true, false)                                   \
         ->ThreadRange(1, 2)                                                                        \
         ->UseRealTime();                                                                           \
-    BENCHMARK_CAPTURE(intersect, id##_shadow, name, true, true)->ThreadRange(1, 2)->UseRealTime();
+    BENCHMARK_CAPTURE(intersect, id##_shadow, name, true, true)->ThreadRange(1, 2)->UseRealTime(); \
+    BENCHMARK_CAPTURE(packet, id##_scanline_packet8, name);
 
 RADIANT_RAY_BENCH("cornell-box", cornell_box)
 RADIANT_RAY_BENCH("constant-sphere", constant_sphere)

@@ -112,3 +112,61 @@ TEST(Render, PowerHeuristicLimits) {
     EXPECT_EQ(mis_power_heuristic(1, Inf), 0.f);
     EXPECT_EQ(mis_power_heuristic(Inf, Inf), 0.f);
 }
+
+namespace {
+
+/// An integrator's `Li` without its camera packets: the render loop traces one camera ray at a
+/// time through it.
+class OneRayAtATime final : public SamplingIntegrator {
+public:
+    explicit OneRayAtATime(const SamplingIntegrator &inner) : m_inner(inner) {}
+    Color Li(const Scene &scene, Sampler &sampler, const Ray &ray) const override {
+        return m_inner.Li(scene, sampler, ray);
+    }
+
+private:
+    const SamplingIntegrator &m_inner;
+};
+
+} // namespace
+
+TEST(Render, CameraPacketsMatchOneRayAtATime) {
+    // Meshes, spheres (Embree user geometry, called with packets), an instance and an emitter
+    // that hide_emitters lets camera rays through; 13 spp in doubling passes (1, 2, 4, 6) gives
+    // packets of 1 to 6 rays, 40x40 pixels a partial tile.
+    const std::string body = std::string(Box) + R"(
+<shape type="shapegroup" id="g">
+    <shape type="sphere"><float name="radius" value="0.25"/><ref id="grey"/></shape>
+    <shape type="cube"><transform name="to_world"><scale value="0.2"/><translate x="0.5"/></transform><ref id="grey"/></shape>
+</shape>
+<shape type="instance"><ref id="g"/><transform name="to_world"><rotate z="1" angle="30"/><translate x="-0.8" y="0.6" z="0.4"/></transform></shape>
+)";
+    const char *integrators[] = {
+        R"(<integrator type="path"><integer name="max_depth" value="4"/></integrator>)",
+        R"(<integrator type="path"><boolean name="hide_emitters" value="true"/></integrator>)",
+        R"(<integrator type="direct"><boolean name="hide_emitters" value="true"/></integrator>)",
+        R"(<integrator type="depth"/>)"};
+    for (const char *integrator : integrators) {
+        SCOPED_TRACE(integrator);
+        const std::string xml = test::scene_xml(body, 40, 13, integrator);
+        Scene scene(load_scene_string(xml));
+        auto &inner = dynamic_cast<SamplingIntegrator &>(scene.integrator());
+        ASSERT_TRUE(inner.camera_ray_visibility().has_value());
+        RenderOptions ro;
+        ro.threads = 2;
+        OneRayAtATime(inner).render(scene, ro);
+        Image scalar = scene.sensor().film().develop();
+        for (int threads : {1, 2}) {
+            ro.threads = threads;
+            inner.render(scene, ro);
+            Image packets = scene.sensor().film().develop();
+            ASSERT_EQ(packets.data.size(), scalar.data.size());
+            EXPECT_EQ(0, std::memcmp(packets.data.data(), scalar.data.data(),
+                                     scalar.data.size() * sizeof(float)))
+                << threads << " threads";
+        }
+        double sum = 0;
+        for (float v : scalar.data) sum += v;
+        EXPECT_GT(sum, 0);
+    }
+}

@@ -157,26 +157,58 @@ RenderStats SamplingIntegrator::render(const Scene &scene, const RenderOptions &
         int bw = std::min(TileSize, w - ox), bh = std::min(TileSize, h - oy);
         auto sampler = proto.clone();
         std::vector<float> aov(aovs.size());
-        uint64_t bad = 0, total = 0;
-        // Checked every sample so that an interrupt stops within a fraction of a second.
+        uint64_t bad = 0, total = 0, taken = 0;
+        auto splat = [&](int x, int y, uint32_t s, Point2f pos, Color L) {
+            ++taken;
+            if (!L.is_finite()) {
+                ++bad;
+                return;
+            }
+            block.put(pos, L, aov.data());
+            if (error) error->add(x - ox, y - oy, s, L);
+        };
+        // A pixel's camera rays traced as packets, one sampler per lane, each splatted in
+        // sample order: the same numbers and sums as one sample at a time.
+        const std::optional<RayVisibility> packets =
+            aovs.empty() ? camera_ray_visibility() : std::nullopt;
+        constexpr int P = Scene::PacketSize;
+        std::vector<std::unique_ptr<Sampler>> lanes(packets ? P : 0);
+        for (auto &lane : lanes) lane = proto.clone();
+        auto camera_sample = [&](Sampler &smp, int x, int y, uint32_t s, Point2f &pos) {
+            smp.start(uint32_t(x), uint32_t(y), s);
+            pos = Point2f(float(x), float(y)) + smp.next_2d();
+            Point2f aperture = smp.next_2d();
+            return sensor.sample_ray({pos.x / float(w), pos.y / float(h)}, aperture);
+        };
+        // Checked every sample (every packet) so that an interrupt stops within a fraction of a
+        // second.
         for (int y = oy; y < oy + bh && !stop(); ++y) {
-            uint64_t taken = 0;
+            taken = 0;
             for (int x = ox; x < ox + bw && !stop(); ++x) {
-                for (uint32_t s = s0; s < s1 && !stop(); ++s) {
-                    sampler->start(uint32_t(x), uint32_t(y), s);
-                    Point2f pos = Point2f(float(x), float(y)) + sampler->next_2d();
-                    Point2f aperture = sampler->next_2d();
-                    auto [ray, weight] =
-                        sensor.sample_ray({pos.x / float(w), pos.y / float(h)}, aperture);
-                    Color L = weight * (aov.empty() ? Li(scene, *sampler, ray)
-                                                    : sample(scene, *sampler, ray, aov.data()));
-                    ++taken;
-                    if (!L.is_finite()) {
-                        ++bad;
-                        continue;
+                if (packets) {
+                    for (uint32_t s = s0; s < s1 && !stop(); s += P) {
+                        const int n = int(std::min<uint32_t>(P, s1 - s));
+                        Point2f pos[P];
+                        Color weight[P];
+                        Ray rays[P];
+                        SurfaceInteraction hits[P];
+                        for (int k = 0; k < n; ++k) {
+                            auto [ray, wk] = camera_sample(*lanes[k], x, y, s + k, pos[k]);
+                            rays[k] = ray, weight[k] = wk;
+                        }
+                        scene.ray_intersect_packet(rays, n, hits, *packets);
+                        for (int k = 0; k < n; ++k)
+                            splat(x, y, s + k, pos[k],
+                                  weight[k] * Li_hit(scene, *lanes[k], rays[k], hits[k]));
                     }
-                    block.put(pos, L, aov.data());
-                    if (error) error->add(x - ox, y - oy, s, L);
+                    continue;
+                }
+                for (uint32_t s = s0; s < s1 && !stop(); ++s) {
+                    Point2f pos;
+                    auto [ray, weight] = camera_sample(*sampler, x, y, s, pos);
+                    splat(x, y, s, pos,
+                          weight * (aov.empty() ? Li(scene, *sampler, ray)
+                                                : sample(scene, *sampler, ray, aov.data())));
                 }
             }
             samples += taken, total += taken;

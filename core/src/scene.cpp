@@ -20,28 +20,42 @@ void user_bounds(const RTCBoundsFunctionArguments *args) {
     *args->bounds_o = {b.lo.x, b.lo.y, b.lo.z, 0, b.hi.x, b.hi.y, b.hi.z, 0};
 }
 
+// Embree calls these with one ray (rtcIntersect1) or a packet of N (rtcIntersect8), whose
+// lanes `valid` marks.
 void user_intersect(const RTCIntersectFunctionNArguments *args) {
-    if (!args->valid[0]) return;
     auto *shape = static_cast<const Shape *>(args->geometryUserPtr);
-    RTCRayHit *rh = reinterpret_cast<RTCRayHit *>(args->rayhit);
-    Ray ray({rh->ray.org_x, rh->ray.org_y, rh->ray.org_z},
-            {rh->ray.dir_x, rh->ray.dir_y, rh->ray.dir_z}, rh->ray.tnear, rh->ray.tfar);
-    float t = shape->intersect(ray, args->primID);
-    if (!(t < rh->ray.tfar)) return;
-    rh->ray.tfar = t;
-    rh->hit.u = rh->hit.v = 0;
-    rh->hit.Ng_x = rh->hit.Ng_y = rh->hit.Ng_z = 0;
-    rh->hit.primID = args->primID;
-    rh->hit.geomID = args->geomID;
-    rh->hit.instID[0] = args->context->instID[0];
+    const unsigned n = args->N;
+    RTCRayN *r = RTCRayHitN_RayN(args->rayhit, n);
+    RTCHitN *h = RTCRayHitN_HitN(args->rayhit, n);
+    for (unsigned i = 0; i < n; ++i) {
+        if (!args->valid[i]) continue;
+        float &tfar = RTCRayN_tfar(r, n, i);
+        Ray ray({RTCRayN_org_x(r, n, i), RTCRayN_org_y(r, n, i), RTCRayN_org_z(r, n, i)},
+                {RTCRayN_dir_x(r, n, i), RTCRayN_dir_y(r, n, i), RTCRayN_dir_z(r, n, i)},
+                RTCRayN_tnear(r, n, i), tfar);
+        float t = shape->intersect(ray, args->primID);
+        if (!(t < tfar)) continue;
+        tfar = t;
+        RTCHitN_u(h, n, i) = RTCHitN_v(h, n, i) = 0;
+        RTCHitN_Ng_x(h, n, i) = RTCHitN_Ng_y(h, n, i) = RTCHitN_Ng_z(h, n, i) = 0;
+        RTCHitN_primID(h, n, i) = args->primID;
+        RTCHitN_geomID(h, n, i) = args->geomID;
+        RTCHitN_instID(h, n, i, 0) = args->context->instID[0];
+    }
 }
 
 void user_occluded(const RTCOccludedFunctionNArguments *args) {
-    if (!args->valid[0]) return;
     auto *shape = static_cast<const Shape *>(args->geometryUserPtr);
-    RTCRay *r = reinterpret_cast<RTCRay *>(args->ray);
-    Ray ray({r->org_x, r->org_y, r->org_z}, {r->dir_x, r->dir_y, r->dir_z}, r->tnear, r->tfar);
-    if (shape->intersect(ray, args->primID) < r->tfar) r->tfar = -Inf;
+    const unsigned n = args->N;
+    for (unsigned i = 0; i < n; ++i) {
+        if (!args->valid[i]) continue;
+        float &tfar = RTCRayN_tfar(args->ray, n, i);
+        RTCRayN *r = args->ray;
+        Ray ray({RTCRayN_org_x(r, n, i), RTCRayN_org_y(r, n, i), RTCRayN_org_z(r, n, i)},
+                {RTCRayN_dir_x(r, n, i), RTCRayN_dir_y(r, n, i), RTCRayN_dir_z(r, n, i)},
+                RTCRayN_tnear(r, n, i), tfar);
+        if (shape->intersect(ray, args->primID) < tfar) tfar = -Inf;
+    }
 }
 
 } // namespace
@@ -54,6 +68,11 @@ struct GeometrySet {
 };
 
 struct Scene::Embree {
+    /// The surface interaction of Embree's hit (`geom` invalid: a miss), in an instance when
+    /// `inst` is valid.
+    SurfaceInteraction complete(const Ray &ray, float t, unsigned geom, unsigned prim, Point2f uv,
+                                unsigned inst) const;
+
     RTCDevice device = nullptr;
     GeometrySet top;
     /// One BVH per shapegroup, shared by its instances.
@@ -221,6 +240,22 @@ int64_t Scene::accel_bytes() const {
     return m_embree->bytes.load();
 }
 
+SurfaceInteraction Scene::Embree::complete(const Ray &ray, float t, unsigned geom, unsigned prim,
+                                           Point2f uv, unsigned inst) const {
+    if (geom == RTC_INVALID_GEOMETRY_ID) return {};
+    if (inst == RTC_INVALID_GEOMETRY_ID)
+        return top.by_geom_id[geom]->compute_surface_interaction(ray, t, prim, uv);
+    // An instance: the group's shape completes the hit in group space (Embree's t is the same
+    // along the untransformed, unnormalized local ray), then it moves to world space.
+    const Shape *instance = top.by_geom_id[inst];
+    const GeometrySet &group = groups.at(instance->instanced_group());
+    const Transform &to_world = instance->instance_to_world();
+    Transform to_local = to_world.inverse();
+    Ray local(to_local.apply_point(ray.o), to_local.apply_vector(ray.d), ray.tmin, ray.tmax);
+    SurfaceInteraction si = group.by_geom_id[geom]->compute_surface_interaction(local, t, prim, uv);
+    return instance_to_world(si, to_world, ray.d);
+}
+
 SurfaceInteraction Scene::ray_intersect(const Ray &ray, RayVisibility visibility) const {
     RTCIntersectContext ctx;
     rtcInitIntersectContext(&ctx);
@@ -230,22 +265,32 @@ SurfaceInteraction Scene::ray_intersect(const Ray &ray, RayVisibility visibility
               ray.d.z, 0,       ray.tmax, mask,     0,       0};
     rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
     rtcIntersect1(m_embree->top.scene, &ctx, &rh);
-    if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return {};
-    if (rh.hit.instID[0] == RTC_INVALID_GEOMETRY_ID) {
-        const Shape *shape = m_embree->top.by_geom_id[rh.hit.geomID];
-        return shape->compute_surface_interaction(ray, rh.ray.tfar, rh.hit.primID,
-                                                  {rh.hit.u, rh.hit.v});
+    return m_embree->complete(ray, rh.ray.tfar, rh.hit.geomID, rh.hit.primID, {rh.hit.u, rh.hit.v},
+                              rh.hit.instID[0]);
+}
+
+void Scene::ray_intersect_packet(const Ray *rays, int n, SurfaceInteraction *out,
+                                 RayVisibility visibility) const {
+    static_assert(PacketSize == 8, "the packet is an RTCRayHit8");
+    RTCIntersectContext ctx;
+    rtcInitIntersectContext(&ctx);
+    ctx.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+    alignas(32) RTCRayHit8 rh;
+    alignas(32) int valid[PacketSize];
+    const unsigned mask = visibility == RayVisibility::All ? AllRays : SkipEmittersRay;
+    for (int k = 0; k < PacketSize; ++k) {
+        const Ray &ray = rays[k < n ? k : 0];
+        valid[k] = k < n ? -1 : 0;
+        rh.ray.org_x[k] = ray.o.x, rh.ray.org_y[k] = ray.o.y, rh.ray.org_z[k] = ray.o.z;
+        rh.ray.dir_x[k] = ray.d.x, rh.ray.dir_y[k] = ray.d.y, rh.ray.dir_z[k] = ray.d.z;
+        rh.ray.tnear[k] = ray.tmin, rh.ray.tfar[k] = ray.tmax, rh.ray.time[k] = 0;
+        rh.ray.mask[k] = mask, rh.ray.id[k] = 0, rh.ray.flags[k] = 0;
+        rh.hit.geomID[k] = rh.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
     }
-    // An instance: the group's shape completes the hit in group space (Embree's t is the same
-    // along the untransformed, unnormalized local ray), then it moves to world space.
-    const Shape *instance = m_embree->top.by_geom_id[rh.hit.instID[0]];
-    const GeometrySet &group = m_embree->groups.at(instance->instanced_group());
-    const Transform &to_world = instance->instance_to_world();
-    Transform to_local = to_world.inverse();
-    Ray local(to_local.apply_point(ray.o), to_local.apply_vector(ray.d), ray.tmin, ray.tmax);
-    SurfaceInteraction si = group.by_geom_id[rh.hit.geomID]->compute_surface_interaction(
-        local, rh.ray.tfar, rh.hit.primID, {rh.hit.u, rh.hit.v});
-    return instance_to_world(si, to_world, ray.d);
+    rtcIntersect8(valid, m_embree->top.scene, &ctx, &rh);
+    for (int k = 0; k < n; ++k)
+        out[k] = m_embree->complete(rays[k], rh.ray.tfar[k], rh.hit.geomID[k], rh.hit.primID[k],
+                                    {rh.hit.u[k], rh.hit.v[k]}, rh.hit.instID[0][k]);
 }
 
 bool Scene::ray_test(const Ray &ray) const {

@@ -15,8 +15,13 @@ public:
         props.ignore({"hide_emitters"});
     }
     /// The hit distance beyond the ray's start (its tmin: sensors start rays at near_clip).
-    Color Li(const Scene &scene, Sampler &, const Ray &ray) const override {
-        SurfaceInteraction si = scene.ray_intersect(ray);
+    Color Li(const Scene &scene, Sampler &sampler, const Ray &ray) const override {
+        return Li_hit(scene, sampler, ray, scene.ray_intersect(ray));
+    }
+    std::optional<RayVisibility> camera_ray_visibility() const override {
+        return RayVisibility::All;
+    }
+    Color Li_hit(const Scene &, Sampler &, const Ray &ray, SurfaceInteraction si) const override {
         return Color(si.is_valid() ? si.t - ray.tmin : 0.f);
     }
 };

@@ -35,10 +35,18 @@ public:
 
     Transport transport() const override { return Transport::DirectOnly; }
 
+    // As in Mitsuba 3.9, hide_emitters lets the camera ray pass through emitting shapes and
+    // hides the environment behind it.
+    std::optional<RayVisibility> camera_ray_visibility() const override {
+        return camera_visibility(m_hide_emitters, true);
+    }
+
     Color Li(const Scene &scene, Sampler &sampler, const Ray &ray) const override {
-        // As in Mitsuba 3.9, hide_emitters lets the camera ray pass through emitting shapes and
-        // hides the environment behind it.
-        SurfaceInteraction si = scene.ray_intersect(ray, camera_visibility(m_hide_emitters, true));
+        return Li_hit(scene, sampler, ray, scene.ray_intersect(ray, *camera_ray_visibility()));
+    }
+
+    Color Li_hit(const Scene &scene, Sampler &sampler, const Ray &ray,
+                 SurfaceInteraction si) const override {
         Color L;
         if (!si.is_valid()) {
             if (!m_hide_emitters) L += scene.eval_environment(ray);

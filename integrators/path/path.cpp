@@ -31,7 +31,20 @@ public:
 
     bool supports_subsurface() const override { return true; }
 
+    // As in Mitsuba 3.9, hide_emitters lets the first ray pass through emitting shapes (it sees
+    // what lies behind a light), and hides the environment behind camera rays that escape, also
+    // through null lobes.
+    std::optional<RayVisibility> camera_ray_visibility() const override {
+        return camera_visibility(m_hide_emitters, true);
+    }
+
     Color Li(const Scene &scene, Sampler &sampler, const Ray &primary) const override {
+        return Li_hit(scene, sampler, primary,
+                      scene.ray_intersect(primary, *camera_ray_visibility()));
+    }
+
+    Color Li_hit(const Scene &scene, Sampler &sampler, const Ray &primary,
+                 SurfaceInteraction si) const override {
         if (m_max_depth == 0) return {};
         Ray ray = primary;
         Color L, beta(1.f);
@@ -42,11 +55,7 @@ public:
         bool prev_delta = true, camera_ray = true;
         SurfaceInteraction prev;
         for (uint32_t depth = 0;; ++depth) {
-            // As in Mitsuba 3.9, hide_emitters lets the first ray pass through emitting shapes
-            // (it sees what lies behind a light), and hides the environment behind camera rays
-            // that escape, also through null lobes.
-            SurfaceInteraction si =
-                scene.ray_intersect(ray, camera_visibility(m_hide_emitters, depth == 0));
+            if (depth > 0) si = scene.ray_intersect(ray);
 
             // Emission found by the previous BSDF sample.
             if (!si.is_valid()) {

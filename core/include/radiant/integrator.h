@@ -3,6 +3,7 @@
 #pragma once
 
 #include "radiant/color.h"
+#include "radiant/interaction.h"
 #include "radiant/object.h"
 #include "radiant/properties.h"
 #include "radiant/ray.h"
@@ -11,6 +12,7 @@
 #include <cmath>
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -19,6 +21,7 @@ namespace radiant {
 class Scene;
 class Sensor;
 class Sampler;
+enum class RayVisibility; // radiant/scene.h
 
 /// Which part of light transport an integrator solves; generic tests pick checks by it.
 enum class Transport { Full, DirectOnly, Whitted, DiffuseOnly };
@@ -173,6 +176,17 @@ public:
     bool distributed() const override { return true; }
     /// Radiance arriving along `ray`.
     virtual Color Li(const Scene &scene, Sampler &sampler, const Ray &ray) const = 0;
+    /// An integrator whose `Li` begins with `scene.ray_intersect(ray, v)` may return v here and
+    /// implement `Li_hit`: the loop then traces a pixel's camera rays together, as Embree
+    /// packets (`Scene::ray_intersect_packet`), and calls `Li_hit` with each ray's hit. Empty
+    /// (the default): the loop calls `Li`.
+    virtual std::optional<RayVisibility> camera_ray_visibility() const { return {}; }
+    /// `Li` of a ray whose closest hit `si` under `camera_ray_visibility()` is already traced.
+    /// The default traces it again.
+    virtual Color Li_hit(const Scene &scene, Sampler &sampler, const Ray &ray,
+                         SurfaceInteraction si) const {
+        return Li(scene, sampler, ray);
+    }
     /// Whether the film keeps second moments of the samples (the `moment` integrator).
     virtual bool wants_moments() const { return false; }
     /// Names of the extra film channels that `sample` fills (arbitrary output values, as the

@@ -67,6 +67,13 @@ public:
     /// on a miss.
     SurfaceInteraction ray_intersect(const Ray &ray,
                                      RayVisibility visibility = RayVisibility::All) const;
+    /// The most rays `ray_intersect_packet` traces together.
+    static constexpr int PacketSize = 8;
+    /// `ray_intersect` of `n` <= PacketSize rays traced together, as one Embree packet: `out[i]`
+    /// is what `ray_intersect(rays[i], visibility)` returns. Coherent rays (a pixel's camera
+    /// rays) trace several times faster so than one by one.
+    void ray_intersect_packet(const Ray *rays, int n, SurfaceInteraction *out,
+                              RayVisibility visibility = RayVisibility::All) const;
     /// Whether anything blocks the ray within (tmin, tmax).
     bool ray_test(const Ray &ray) const;
     /// Whether nothing blocks the way from `ref` to the emitter sample `ds` (up to just short
