@@ -188,6 +188,30 @@ TEST(Direct, RejectsContradictorySampleCounts) {
         std::string::npos);
 }
 
+TEST(Direct, SkipsBsdfSamplesOnlyWhereNoRayFindsEmission) {
+    // `direct` leaves its BSDF samples out where every emitter is a delta light: the scene
+    // must tell those apart from emitters a ray can hit.
+    const char *delta[] = {
+        R"(<emitter type="point"/>)",
+        R"(<emitter type="spot"/>)",
+        R"(<emitter type="directional"><vector name="direction" value="0, -1, 0"/></emitter>)",
+        R"(<shape type="rectangle"><emitter type="directionalarea"/></shape>)",
+    };
+    const char *hittable[] = {
+        R"(<shape type="rectangle"><emitter type="area"/></shape>)",
+        R"(<emitter type="constant"/>)",
+    };
+    for (const char *e : delta) {
+        Scene scene(load_scene_string(test::scene_xml(e, 4, 1)));
+        EXPECT_FALSE(scene.has_hittable_emitters()) << e;
+        for (const char *h : hittable) {
+            Scene both(load_scene_string(test::scene_xml(std::string(e) + h, 4, 1)));
+            EXPECT_TRUE(both.has_hittable_emitters()) << e << h;
+        }
+    }
+    EXPECT_FALSE(Scene(load_scene_string(test::scene_xml("", 4, 1))).has_hittable_emitters());
+}
+
 TEST(Direct, PassesTestPlugin) {
     test::PluginCheckOptions o;
     o.reference_spp = 0;

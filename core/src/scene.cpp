@@ -224,6 +224,7 @@ Scene::Scene(SceneObjects objects) : m_obj(std::move(objects)), m_embree(new Emb
     for (const auto &em : m_obj.emitters) {
         em->set_scene(*this);
         if (em->flags() & EmitterInfinite) m_environment.push_back(em.get());
+        m_hittable_emitters = m_hittable_emitters || !em->is_delta();
         weights.push_back(em->sampling_weight());
         total += weights.back();
     }

@@ -72,7 +72,10 @@ public:
             }
         }
 
-        for (uint32_t i = 0; i < m_bsdf_samples; ++i) {
+        // A BSDF sample can only find emission that a ray can hit. Its numbers come last, so
+        // leaving it out where there is none changes no other sample.
+        const uint32_t bsdf_samples = scene.has_hittable_emitters() ? m_bsdf_samples : 0;
+        for (uint32_t i = 0; i < bsdf_samples; ++i) {
             float u1 = sampler.next_1d();
             auto [bs, weight] = bsdf->sample(ctx, si, u1, sampler.next_2d());
             if (weight.is_black() || !(bs.pdf > 0)) continue;

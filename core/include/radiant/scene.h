@@ -96,6 +96,9 @@ public:
     Color eval_environment(const Ray &ray) const;
     /// Density of the environment emitters for an escaping direction (pick included).
     float pdf_environment(Vector3f d) const;
+    /// Whether a ray can find emission: false when every emitter is a delta light (point,
+    /// spot, directional ...), whose `eval` and `eval_environment` are zero for any ray.
+    bool has_hittable_emitters() const { return m_hittable_emitters; }
 
     const std::vector<std::shared_ptr<Shape>> &shapes() const { return m_obj.shapes; }
     const std::vector<std::shared_ptr<Emitter>> &emitters() const { return m_obj.emitters; }
@@ -119,6 +122,7 @@ private:
     DiscreteDistribution m_emitter_distr;
     BoundingBox m_bbox;
     BoundingSphere m_sphere;
+    bool m_hittable_emitters = false;
     struct Embree;
     std::unique_ptr<Embree> m_embree;
 };
