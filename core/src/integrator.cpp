@@ -178,7 +178,11 @@ RenderStats SamplingIntegrator::render(const Scene &scene, const RenderOptions &
             smp.start(uint32_t(x), uint32_t(y), s);
             pos = Point2f(float(x), float(y)) + smp.next_2d();
             Point2f aperture = smp.next_2d();
-            return sensor.sample_ray({pos.x / float(w), pos.y / float(h)}, aperture);
+            // In double, whose quotient rounds to the float one exactly (53 >= 2 * 24 + 2
+            // bits): GCC paired the two float divisions into one `divps` over two stale lanes
+            // of the register, on which a profile of `depth` put a tenth of the frame.
+            return sensor.sample_ray(
+                {float(double(pos.x) / w), float(double(pos.y) / h)}, aperture);
         };
         // Checked every sample (every packet) so that an interrupt stops within a fraction of a
         // second.
