@@ -1,7 +1,7 @@
 // Rays per second through radiant's ray path (Scene::ray_intersect with its surface
 // interaction, Scene::ray_test, and Scene::ray_intersect_packet on scanline-ordered camera
-// rays) on reference scenes, with camera rays and with rays bounced once off the first hit;
-// bench_embree.cpp traces the same rays through Embree alone.
+// rays, with and without the surface interaction) on reference scenes, with camera rays and with
+// rays bounced once off the first hit; bench_embree.cpp traces the same rays through Embree alone.
 #include "bench_scenes.h"
 
 #include <benchmark/benchmark.h>
@@ -25,14 +25,15 @@ void intersect(benchmark::State &state, const std::string &name, bool bounce, bo
         benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate);
 }
 
-void packet(benchmark::State &state, const std::string &name) {
+void packet(benchmark::State &state, const std::string &name, HitDetail detail) {
     bench::Loaded &l = bench::load(name);
     constexpr int P = Scene::PacketSize;
     const size_t packets = l.coherent.size() / P;
     SurfaceInteraction hits[P];
     size_t i = 0;
     for (auto _ : state) {
-        l.scene->ray_intersect_packet(&l.coherent[P * (i++ % packets)], P, hits);
+        l.scene->ray_intersect_packet(&l.coherent[P * (i++ % packets)], P, hits, RayVisibility::All,
+                                      detail);
         benchmark::DoNotOptimize(hits[0].t);
     }
     state.counters["rays/s"] =
@@ -49,7 +50,8 @@ void packet(benchmark::State &state, const std::string &name) {
         ->ThreadRange(1, 2)                                                                        \
         ->UseRealTime();                                                                           \
     BENCHMARK_CAPTURE(intersect, id##_shadow, name, true, true)->ThreadRange(1, 2)->UseRealTime(); \
-    BENCHMARK_CAPTURE(packet, id##_scanline_packet8, name);
+    BENCHMARK_CAPTURE(packet, id##_scanline_packet8, name, HitDetail::Full);                       \
+    BENCHMARK_CAPTURE(packet, id##_scanline_packet8_preliminary, name, HitDetail::Preliminary);
 
 RADIANT_RAY_BENCH("cornell-box", cornell_box)
 RADIANT_RAY_BENCH("constant-sphere", constant_sphere)

@@ -171,6 +171,7 @@ RenderStats SamplingIntegrator::render(const Scene &scene, const RenderOptions &
         // sample order: the same numbers and sums as one sample at a time.
         const std::optional<RayVisibility> packets =
             aovs.empty() ? camera_ray_visibility() : std::nullopt;
+        const HitDetail detail = camera_hit_detail();
         constexpr int P = Scene::PacketSize;
         std::vector<std::unique_ptr<Sampler>> lanes(packets ? P : 0);
         for (auto &lane : lanes) lane = proto.clone();
@@ -181,8 +182,8 @@ RenderStats SamplingIntegrator::render(const Scene &scene, const RenderOptions &
             // In double, whose quotient rounds to the float one exactly (53 >= 2 * 24 + 2
             // bits): GCC paired the two float divisions into one `divps` over two stale lanes
             // of the register, on which a profile of `depth` put a tenth of the frame.
-            return sensor.sample_ray(
-                {float(double(pos.x) / w), float(double(pos.y) / h)}, aperture);
+            return sensor.sample_ray({float(double(pos.x) / w), float(double(pos.y) / h)},
+                                     aperture);
         };
         // Checked every sample (every packet) so that an interrupt stops within a fraction of a
         // second.
@@ -200,7 +201,7 @@ RenderStats SamplingIntegrator::render(const Scene &scene, const RenderOptions &
                             auto [ray, wk] = camera_sample(*lanes[k], x, y, s + k, pos[k]);
                             rays[k] = ray, weight[k] = wk;
                         }
-                        scene.ray_intersect_packet(rays, n, hits, *packets);
+                        scene.ray_intersect_packet(rays, n, hits, *packets, detail);
                         for (int k = 0; k < n; ++k)
                             splat(x, y, s + k, pos[k],
                                   weight[k] * Li_hit(scene, *lanes[k], rays[k], hits[k]));

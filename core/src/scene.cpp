@@ -271,7 +271,7 @@ SurfaceInteraction Scene::ray_intersect(const Ray &ray, RayVisibility visibility
 }
 
 void Scene::ray_intersect_packet(const Ray *rays, int n, SurfaceInteraction *out,
-                                 RayVisibility visibility) const {
+                                 RayVisibility visibility, HitDetail detail) const {
     static_assert(PacketSize == 8, "the packet is an RTCRayHit8");
     RTCIntersectContext ctx;
     rtcInitIntersectContext(&ctx);
@@ -289,9 +289,24 @@ void Scene::ray_intersect_packet(const Ray *rays, int n, SurfaceInteraction *out
         rh.hit.geomID[k] = rh.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
     }
     rtcIntersect8(valid, m_embree->top.scene, &ctx, &rh);
-    for (int k = 0; k < n; ++k)
-        out[k] = m_embree->complete(rays[k], rh.ray.tfar[k], rh.hit.geomID[k], rh.hit.primID[k],
-                                    {rh.hit.u[k], rh.hit.v[k]}, rh.hit.instID[0][k]);
+    for (int k = 0; k < n; ++k) {
+        const unsigned geom = rh.hit.geomID[k], inst = rh.hit.instID[0][k];
+        const Point2f uv(rh.hit.u[k], rh.hit.v[k]);
+        if (detail == HitDetail::Full) {
+            out[k] = m_embree->complete(rays[k], rh.ray.tfar[k], geom, rh.hit.primID[k], uv, inst);
+            continue;
+        }
+        out[k] = SurfaceInteraction();
+        if (geom == RTC_INVALID_GEOMETRY_ID) continue;
+        const GeometrySet &set =
+            inst == RTC_INVALID_GEOMETRY_ID
+                ? m_embree->top
+                : m_embree->groups.at(m_embree->top.by_geom_id[inst]->instanced_group());
+        out[k].t = rh.ray.tfar[k], out[k].shape = set.by_geom_id[geom];
+        out[k].prim_index = rh.hit.primID[k];
+        // Barycentrics of mesh triangles only, as `Mesh::compute_surface_interaction` keeps them.
+        if (out[k].shape->as_mesh()) out[k].prim_uv = uv;
+    }
 }
 
 bool Scene::ray_test(const Ray &ray) const {

@@ -21,6 +21,8 @@ public:
     std::optional<RayVisibility> camera_ray_visibility() const override {
         return RayVisibility::All;
     }
+    /// Only the distance: no surface interaction is computed for the camera rays' hits.
+    HitDetail camera_hit_detail() const override { return HitDetail::Preliminary; }
     Color Li_hit(const Scene &, Sampler &, const Ray &ray, SurfaceInteraction si) const override {
         return Color(si.is_valid() ? si.t - ray.tmin : 0.f);
     }

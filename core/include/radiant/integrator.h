@@ -7,6 +7,7 @@
 #include "radiant/object.h"
 #include "radiant/properties.h"
 #include "radiant/ray.h"
+#include "radiant/ray_query.h"
 
 #include <atomic>
 #include <cmath>
@@ -21,7 +22,6 @@ namespace radiant {
 class Scene;
 class Sensor;
 class Sampler;
-enum class RayVisibility; // radiant/scene.h
 
 /// Which part of light transport an integrator solves; generic tests pick checks by it.
 enum class Transport { Full, DirectOnly, Whitted, DiffuseOnly };
@@ -181,8 +181,10 @@ public:
     /// packets (`Scene::ray_intersect_packet`), and calls `Li_hit` with each ray's hit. Empty
     /// (the default): the loop calls `Li`.
     virtual std::optional<RayVisibility> camera_ray_visibility() const { return {}; }
-    /// `Li` of a ray whose closest hit `si` under `camera_ray_visibility()` is already traced.
-    /// The default traces it again.
+    /// How much of the camera rays' hits `Li_hit` reads (all by default).
+    virtual HitDetail camera_hit_detail() const { return HitDetail::Full; }
+    /// `Li` of a ray whose closest hit `si` under `camera_ray_visibility()` is already traced,
+    /// with the detail `camera_hit_detail()` asks for. The default traces it again.
     virtual Color Li_hit(const Scene &scene, Sampler &sampler, const Ray &ray,
                          SurfaceInteraction si) const {
         return Li(scene, sampler, ray);

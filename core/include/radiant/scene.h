@@ -6,6 +6,7 @@
 #include "radiant/emitter.h"
 #include "radiant/integrator.h"
 #include "radiant/interaction.h"
+#include "radiant/ray_query.h"
 #include "radiant/sensor.h"
 #include "radiant/shape.h"
 
@@ -24,20 +25,6 @@ struct SceneObjects {
     std::vector<std::shared_ptr<Shape>> shapes;
     std::vector<std::shared_ptr<Emitter>> emitters;
 };
-
-/// Which shapes a ray can hit.
-enum class RayVisibility {
-    All,
-    /// Shapes that carry an area emitter are passed through: the camera rays of an integrator
-    /// with `hide_emitters`, which (as in Mitsuba 3.9) see whatever lies behind a light.
-    SkipEmitters,
-};
-
-/// How a ray of an integrator with `hide_emitters` sees the scene while it is still the camera
-/// ray (`camera`): through emitting shapes.
-inline RayVisibility camera_visibility(bool hide_emitters, bool camera) {
-    return hide_emitters && camera ? RayVisibility::SkipEmitters : RayVisibility::All;
-}
 
 struct BoundingSphere {
     Point3f center;
@@ -70,10 +57,11 @@ public:
     /// The most rays `ray_intersect_packet` traces together.
     static constexpr int PacketSize = 8;
     /// `ray_intersect` of `n` <= PacketSize rays traced together, as one Embree packet: `out[i]`
-    /// is what `ray_intersect(rays[i], visibility)` returns. Coherent rays (a pixel's camera
-    /// rays) trace several times faster so than one by one.
+    /// is what `ray_intersect(rays[i], visibility)` returns (in part, as `detail` says).
+    /// Coherent rays (a pixel's camera rays) trace several times faster so than one by one.
     void ray_intersect_packet(const Ray *rays, int n, SurfaceInteraction *out,
-                              RayVisibility visibility = RayVisibility::All) const;
+                              RayVisibility visibility = RayVisibility::All,
+                              HitDetail detail = HitDetail::Full) const;
     /// Whether anything blocks the ray within (tmin, tmax).
     bool ray_test(const Ray &ray) const;
     /// Whether nothing blocks the way from `ref` to the emitter sample `ds` (up to just short
