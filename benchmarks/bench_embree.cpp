@@ -104,6 +104,53 @@ void packet8(benchmark::State &state, const std::string &name, bool coherent) {
         benchmark::Counter(8.0 * double(state.iterations()), benchmark::Counter::kIsRate);
 }
 
+// Shadow rays from neighbouring pixels' first hits to light samples, as a pixel packet's
+// next-event estimation would trace them, one at a time (packet false) or as packets of 8.
+void shadow_coherent(benchmark::State &state, const std::string &name, bool packet) {
+    const bench::Loaded &l = bench::load(name);
+    static std::map<std::string, std::vector<Ray>> cache;
+    static std::mutex mutex;
+    std::vector<Ray> *rays;
+    {
+        std::lock_guard lock(mutex);
+        rays = &cache[name];
+        if (rays->empty()) {
+            uint32_t i = 0;
+            for (const Ray &r : l.coherent) {
+                SurfaceInteraction si = l.scene->ray_intersect(r);
+                if (!si.is_valid()) continue;
+                float u = float(i++ % 64) / 64, v = float((i * 37) % 64) / 64;
+                DirectionSample ds = l.scene->sample_emitter_direction(si, {u, v}, false).ds;
+                if (ds.pdf > 0 && ds.dist < Inf) rays->push_back(si.spawn_ray_to(ds.p));
+            }
+        }
+    }
+    RTCScene scene = raw(name).scene;
+    size_t i = 0;
+    for (auto _ : state) {
+        RTCIntersectContext ctx;
+        rtcInitIntersectContext(&ctx);
+        if (!packet) {
+            RTCRay r = to_rtc((*rays)[i++ % rays->size()]);
+            rtcOccluded1(scene, &ctx, &r);
+            benchmark::DoNotOptimize(r.tfar);
+            continue;
+        }
+        alignas(32) RTCRay8 rp{};
+        alignas(32) int valid[8];
+        for (int k = 0; k < 8; ++k) {
+            const Ray &r = (*rays)[i++ % rays->size()];
+            rp.org_x[k] = r.o.x, rp.org_y[k] = r.o.y, rp.org_z[k] = r.o.z;
+            rp.dir_x[k] = r.d.x, rp.dir_y[k] = r.d.y, rp.dir_z[k] = r.d.z;
+            rp.tnear[k] = r.tmin, rp.tfar[k] = r.tmax, rp.mask[k] = ~0u, valid[k] = -1;
+        }
+        rtcOccluded8(valid, scene, &ctx, &rp);
+        benchmark::DoNotOptimize(rp.tfar[0]);
+    }
+    state.counters["rays/s"] = benchmark::Counter((packet ? 8.0 : 1.0) * double(state.iterations()),
+                                                  benchmark::Counter::kIsRate);
+}
+
 } // namespace
 
 #define RADIANT_EMBREE_BENCH(name, id)                                                             \
@@ -112,7 +159,9 @@ void packet8(benchmark::State &state, const std::string &name, bool coherent) {
     BENCHMARK_CAPTURE(one, embree_##id##_shadow, name, 2)->ThreadRange(1, 2)->UseRealTime();       \
     BENCHMARK_CAPTURE(one, embree_##id##_scanline, name, 3);                                       \
     BENCHMARK_CAPTURE(packet8, embree_##id##_scanline_packet8, name, true);                        \
-    BENCHMARK_CAPTURE(packet8, embree_##id##_bounce_packet8, name, false);
+    BENCHMARK_CAPTURE(packet8, embree_##id##_bounce_packet8, name, false);                         \
+    BENCHMARK_CAPTURE(shadow_coherent, embree_##id##_light_shadow, name, false);                   \
+    BENCHMARK_CAPTURE(shadow_coherent, embree_##id##_light_shadow_packet8, name, true);
 
 RADIANT_EMBREE_BENCH("cornell-box", cornell_box)
 RADIANT_EMBREE_BENCH("indirect-room", indirect_room)

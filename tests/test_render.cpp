@@ -133,7 +133,8 @@ private:
 TEST(Render, CameraPacketsMatchOneRayAtATime) {
     // Meshes, spheres (Embree user geometry, called with packets), an instance and an emitter
     // that hide_emitters lets camera rays through; 13 spp in doubling passes (1, 2, 4, 6) gives
-    // packets of 1 to 6 rays, 40x40 pixels a partial tile.
+    // packets of 1 to 6 rays, 40x40 pixels a partial tile. `direct` also traces its lanes'
+    // shadow rays and BSDF samples as packets (`Li_hit_packet`).
     const std::string body = std::string(Box) + R"(
 <shape type="shapegroup" id="g">
     <shape type="sphere"><float name="radius" value="0.25"/><ref id="grey"/></shape>
@@ -145,6 +146,7 @@ TEST(Render, CameraPacketsMatchOneRayAtATime) {
         R"(<integrator type="path"><integer name="max_depth" value="4"/></integrator>)",
         R"(<integrator type="path"><boolean name="hide_emitters" value="true"/></integrator>)",
         R"(<integrator type="direct"><boolean name="hide_emitters" value="true"/></integrator>)",
+        R"(<integrator type="direct"><integer name="emitter_samples" value="2"/><integer name="bsdf_samples" value="2"/></integrator>)",
         R"(<integrator type="depth"/>)"};
     for (const char *integrator : integrators) {
         SCOPED_TRACE(integrator);

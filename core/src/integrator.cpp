@@ -174,7 +174,9 @@ RenderStats SamplingIntegrator::render(const Scene &scene, const RenderOptions &
         const HitDetail detail = camera_hit_detail();
         constexpr int P = Scene::PacketSize;
         std::vector<std::unique_ptr<Sampler>> lanes(packets ? P : 0);
-        for (auto &lane : lanes) lane = proto.clone();
+        Sampler *lane_samplers[P];
+        for (size_t k = 0; k < lanes.size(); ++k)
+            lanes[k] = proto.clone(), lane_samplers[k] = lanes[k].get();
         auto camera_sample = [&](Sampler &smp, int x, int y, uint32_t s, Point2f &pos) {
             smp.start(uint32_t(x), uint32_t(y), s);
             pos = Point2f(float(x), float(y)) + smp.next_2d();
@@ -202,9 +204,9 @@ RenderStats SamplingIntegrator::render(const Scene &scene, const RenderOptions &
                             rays[k] = ray, weight[k] = wk;
                         }
                         scene.ray_intersect_packet(rays, n, hits, *packets, detail);
-                        for (int k = 0; k < n; ++k)
-                            splat(x, y, s + k, pos[k],
-                                  weight[k] * Li_hit(scene, *lanes[k], rays[k], hits[k]));
+                        Color L[P];
+                        Li_hit_packet(scene, lane_samplers, rays, hits, n, L);
+                        for (int k = 0; k < n; ++k) splat(x, y, s + k, pos[k], weight[k] * L[k]);
                     }
                     continue;
                 }

@@ -273,6 +273,11 @@ SurfaceInteraction Scene::ray_intersect(const Ray &ray, RayVisibility visibility
 void Scene::ray_intersect_packet(const Ray *rays, int n, SurfaceInteraction *out,
                                  RayVisibility visibility, HitDetail detail) const {
     static_assert(PacketSize == 8, "the packet is an RTCRayHit8");
+    if (n <= 0) return;
+    if (n == 1 && detail == HitDetail::Full) {
+        out[0] = ray_intersect(rays[0], visibility);
+        return;
+    }
     RTCIntersectContext ctx;
     rtcInitIntersectContext(&ctx);
     ctx.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
@@ -318,6 +323,28 @@ bool Scene::ray_test(const Ray &ray) const {
     return r.tfar < 0;
 }
 
+void Scene::ray_test_packet(const Ray *rays, int n, bool *blocked) const {
+    // One ray as one ray: `Li` of a single sample traces exactly what it did before packets.
+    if (n <= 1) {
+        if (n == 1) blocked[0] = ray_test(rays[0]);
+        return;
+    }
+    RTCIntersectContext ctx;
+    rtcInitIntersectContext(&ctx);
+    alignas(32) RTCRay8 r;
+    alignas(32) int valid[PacketSize];
+    for (int k = 0; k < PacketSize; ++k) {
+        const Ray &ray = rays[k < n ? k : 0];
+        valid[k] = k < n ? -1 : 0;
+        r.org_x[k] = ray.o.x, r.org_y[k] = ray.o.y, r.org_z[k] = ray.o.z;
+        r.dir_x[k] = ray.d.x, r.dir_y[k] = ray.d.y, r.dir_z[k] = ray.d.z;
+        r.tnear[k] = ray.tmin, r.tfar[k] = ray.tmax, r.time[k] = 0;
+        r.mask[k] = ~0u, r.id[k] = 0, r.flags[k] = 0;
+    }
+    rtcOccluded8(valid, m_embree->top.scene, &ctx, &r);
+    for (int k = 0; k < n; ++k) blocked[k] = r.tfar[k] < 0;
+}
+
 EmitterChoice Scene::sample_emitter(float u) const {
     if (m_emitter_distr.empty()) return {nullptr, 0.f, u};
     uint32_t i = m_emitter_distr.sample(u);
@@ -342,7 +369,11 @@ WeightedDirectionSample Scene::sample_emitter_direction(const SurfaceInteraction
 }
 
 bool Scene::unoccluded(const SurfaceInteraction &ref, const DirectionSample &ds) const {
-    return !ray_test(ds.dist < Inf ? ref.spawn_ray_to(ds.p) : ref.spawn_ray(ds.d));
+    return !ray_test(shadow_ray(ref, ds));
+}
+
+Ray Scene::shadow_ray(const SurfaceInteraction &ref, const DirectionSample &ds) {
+    return ds.dist < Inf ? ref.spawn_ray_to(ds.p) : ref.spawn_ray(ds.d);
 }
 
 float Scene::pdf_emitter_direction(const SurfaceInteraction &ref, const DirectionSample &ds,

@@ -47,56 +47,93 @@ public:
 
     Color Li_hit(const Scene &scene, Sampler &sampler, const Ray &ray,
                  SurfaceInteraction si) const override {
+        Sampler *lane = &sampler;
         Color L;
-        if (!si.is_valid()) {
-            if (!m_hide_emitters) L += scene.eval_environment(ray);
-        } else if (const Emitter *em = si.emitter()) {
-            L += em->eval(si);
-        }
-        if (!si.is_valid()) return L;
-        const BSDF *bsdf = si.bsdf();
-        const BSDFContext ctx;
+        Li_hit_packet(scene, &lane, &ray, &si, 1, &L);
+        return L;
+    }
 
-        if (bsdf->flags() & Smooth) {
-            for (uint32_t i = 0; i < m_emitter_samples; ++i) {
-                auto [ds, em_weight] = scene.sample_emitter_direction(si, sampler.next_2d(), true);
+    /// The lanes' emitter samples, and then their BSDF samples, each traced as one packet.
+    void Li_hit_packet(const Scene &scene, Sampler *const *samplers, const Ray *rays,
+                       SurfaceInteraction *hits, int n, Color *L) const override {
+        constexpr int P = Scene::PacketSize;
+        const BSDF *bsdf[P];
+        for (int k = 0; k < n; ++k) {
+            const SurfaceInteraction &si = hits[k];
+            L[k] = Color();
+            bsdf[k] = nullptr;
+            if (!si.is_valid()) {
+                if (!m_hide_emitters) L[k] += scene.eval_environment(rays[k]);
+                continue;
+            }
+            if (const Emitter *em = si.emitter()) L[k] += em->eval(si);
+            bsdf[k] = si.bsdf();
+        }
+        const BSDFContext ctx;
+        // Lanes with a sample to test, its ray and what it adds if nothing blocks it.
+        int lane[P], m;
+        Ray ray[P];
+        Color add[P];
+
+        for (uint32_t i = 0; i < m_emitter_samples; ++i) {
+            m = 0;
+            for (int k = 0; k < n; ++k) {
+                if (!bsdf[k] || !(bsdf[k]->flags() & Smooth)) continue;
+                const SurfaceInteraction &si = hits[k];
+                auto [ds, em_weight] =
+                    scene.sample_emitter_direction(si, samplers[k]->next_2d(), false);
                 if (em_weight.is_black()) continue;
                 Vector3f wo = si.to_local(ds.d);
                 // Mitsuba 3.6 gives delta-light samples weight 1 instead of 1/emitter_samples,
                 // which counts point lights emitter_samples times; radiant averages them.
-                BSDFEvalPdf f = eval_for_light(*bsdf, ctx, si, wo, ds.delta || !NeeMis);
+                BSDFEvalPdf f = eval_for_light(*bsdf[k], ctx, si, wo, ds.delta || !NeeMis);
                 float w = ds.delta || !NeeMis
                               ? 1.f
                               : mis_power_heuristic(ds.pdf * m_frac_lum, f.pdf * m_frac_bsdf);
-                L += f.value * em_weight * (w / float(m_emitter_samples));
+                lane[m] = k, ray[m] = Scene::shadow_ray(si, ds);
+                add[m++] = f.value * em_weight * (w / float(m_emitter_samples));
             }
+            bool blocked[P];
+            scene.ray_test_packet(ray, m, blocked);
+            for (int j = 0; j < m; ++j)
+                if (!blocked[j]) L[lane[j]] += add[j];
         }
 
         // A BSDF sample can only find emission that a ray can hit. Its numbers come last, so
         // leaving it out where there is none changes no other sample.
         const uint32_t bsdf_samples = scene.has_hittable_emitters() ? m_bsdf_samples : 0;
         for (uint32_t i = 0; i < bsdf_samples; ++i) {
-            float u1 = sampler.next_1d();
-            auto [bs, weight] = bsdf->sample(ctx, si, u1, sampler.next_2d());
-            if (weight.is_black() || !(bs.pdf > 0)) continue;
-            Ray r = si.spawn_ray(si.to_world(bs.wo));
-            SurfaceInteraction hit = scene.ray_intersect(r);
-            bool delta = bs.sampled_flags & Delta;
-            Color Le;
-            float em_pdf = 0;
-            if (!hit.is_valid()) {
-                Le = scene.eval_environment(r);
-                if (!delta && !Le.is_black()) em_pdf = scene.pdf_environment(r.d);
-            } else if (const Emitter *em = hit.emitter()) {
-                Le = em->eval(hit);
-                if (!delta && !Le.is_black())
-                    em_pdf = scene.pdf_emitter_direction(si, hit_direction_sample(si, hit), em);
+            m = 0;
+            BSDFSample bs[P];
+            for (int k = 0; k < n; ++k) {
+                if (!bsdf[k]) continue;
+                const SurfaceInteraction &si = hits[k];
+                float u1 = samplers[k]->next_1d();
+                auto [sample, weight] = bsdf[k]->sample(ctx, si, u1, samplers[k]->next_2d());
+                if (weight.is_black() || !(sample.pdf > 0)) continue;
+                lane[m] = k, bs[m] = sample, add[m] = weight;
+                ray[m++] = si.spawn_ray(si.to_world(sample.wo));
             }
-            if (Le.is_black()) continue;
-            float w = mis_power_heuristic(bs.pdf * m_frac_bsdf, em_pdf * m_frac_lum);
-            L += weight * Le * (w / float(m_bsdf_samples));
+            SurfaceInteraction found[P];
+            scene.ray_intersect_packet(ray, m, found);
+            for (int j = 0; j < m; ++j) {
+                const SurfaceInteraction &si = hits[lane[j]], &hit = found[j];
+                bool delta = bs[j].sampled_flags & Delta;
+                Color Le;
+                float em_pdf = 0;
+                if (!hit.is_valid()) {
+                    Le = scene.eval_environment(ray[j]);
+                    if (!delta && !Le.is_black()) em_pdf = scene.pdf_environment(ray[j].d);
+                } else if (const Emitter *em = hit.emitter()) {
+                    Le = em->eval(hit);
+                    if (!delta && !Le.is_black())
+                        em_pdf = scene.pdf_emitter_direction(si, hit_direction_sample(si, hit), em);
+                }
+                if (Le.is_black()) continue;
+                float w = mis_power_heuristic(bs[j].pdf * m_frac_bsdf, em_pdf * m_frac_lum);
+                L[lane[j]] += add[j] * Le * (w / float(m_bsdf_samples));
+            }
         }
-        return L;
     }
 
 private:

@@ -189,6 +189,15 @@ public:
                          SurfaceInteraction si) const {
         return Li(scene, sampler, ray);
     }
+    /// `Li_hit` of the `n` <= Scene::PacketSize camera rays of a packet, lane i with
+    /// `samplers[i]`, into `out[i]`; the loop calls it for each packet. An integrator may trace
+    /// its lanes' later rays together here (`direct`: their shadow rays), as long as each lane
+    /// draws the numbers and gets the value `Li_hit` would give it. The default calls `Li_hit`
+    /// lane by lane.
+    virtual void Li_hit_packet(const Scene &scene, Sampler *const *samplers, const Ray *rays,
+                               SurfaceInteraction *hits, int n, Color *out) const {
+        for (int i = 0; i < n; ++i) out[i] = Li_hit(scene, *samplers[i], rays[i], hits[i]);
+    }
     /// Whether the film keeps second moments of the samples (the `moment` integrator).
     virtual bool wants_moments() const { return false; }
     /// Names of the extra film channels that `sample` fills (arbitrary output values, as the

@@ -64,9 +64,14 @@ public:
                               HitDetail detail = HitDetail::Full) const;
     /// Whether anything blocks the ray within (tmin, tmax).
     bool ray_test(const Ray &ray) const;
+    /// `ray_test` of `n` <= PacketSize rays traced together: `blocked[i] = ray_test(rays[i])`.
+    /// Shadow rays from neighbouring points to one light trace about twice as fast so.
+    void ray_test_packet(const Ray *rays, int n, bool *blocked) const;
     /// Whether nothing blocks the way from `ref` to the emitter sample `ds` (up to just short
     /// of its point, or along its direction for an infinitely distant one).
     bool unoccluded(const SurfaceInteraction &ref, const DirectionSample &ds) const;
+    /// The shadow ray that `unoccluded(ref, ds)` tests.
+    static Ray shadow_ray(const SurfaceInteraction &ref, const DirectionSample &ds);
 
     /// Picks an emitter for `u` in [0,1) in proportion to the emitters' sampling weights; returns
     /// it with its probability and the reusable sample.
