@@ -177,6 +177,11 @@ RenderStats SamplingIntegrator::render(const Scene &scene, const RenderOptions &
         Sampler *lane_samplers[P];
         for (size_t k = 0; k < lanes.size(); ++k)
             lanes[k] = proto.clone(), lane_samplers[k] = lanes[k].get();
+        // A packet's camera samples, rays, hits and radiance (written before they are read).
+        Point2f pos[P];
+        Color weight[P], L[P];
+        Ray rays[P];
+        SurfaceInteraction hits[P];
         auto camera_sample = [&](Sampler &smp, int x, int y, uint32_t s, Point2f &pos) {
             smp.start(uint32_t(x), uint32_t(y), s);
             pos = Point2f(float(x), float(y)) + smp.next_2d();
@@ -195,27 +200,21 @@ RenderStats SamplingIntegrator::render(const Scene &scene, const RenderOptions &
                 if (packets) {
                     for (uint32_t s = s0; s < s1 && !stop(); s += P) {
                         const int n = int(std::min<uint32_t>(P, s1 - s));
-                        Point2f pos[P];
-                        Color weight[P];
-                        Ray rays[P];
-                        SurfaceInteraction hits[P];
                         for (int k = 0; k < n; ++k) {
                             auto [ray, wk] = camera_sample(*lanes[k], x, y, s + k, pos[k]);
                             rays[k] = ray, weight[k] = wk;
                         }
                         scene.ray_intersect_packet(rays, n, hits, *packets, detail);
-                        Color L[P];
                         Li_hit_packet(scene, lane_samplers, rays, hits, n, L);
                         for (int k = 0; k < n; ++k) splat(x, y, s + k, pos[k], weight[k] * L[k]);
                     }
                     continue;
                 }
                 for (uint32_t s = s0; s < s1 && !stop(); ++s) {
-                    Point2f pos;
-                    auto [ray, weight] = camera_sample(*sampler, x, y, s, pos);
-                    splat(x, y, s, pos,
-                          weight * (aov.empty() ? Li(scene, *sampler, ray)
-                                                : sample(scene, *sampler, ray, aov.data())));
+                    auto [ray, wk] = camera_sample(*sampler, x, y, s, pos[0]);
+                    splat(x, y, s, pos[0],
+                          wk * (aov.empty() ? Li(scene, *sampler, ray)
+                                            : sample(scene, *sampler, ray, aov.data())));
                 }
             }
             samples += taken, total += taken;

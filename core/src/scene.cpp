@@ -47,10 +47,10 @@ void user_intersect(const RTCIntersectFunctionNArguments *args) {
 void user_occluded(const RTCOccludedFunctionNArguments *args) {
     auto *shape = static_cast<const Shape *>(args->geometryUserPtr);
     const unsigned n = args->N;
+    RTCRayN *r = args->ray;
     for (unsigned i = 0; i < n; ++i) {
         if (!args->valid[i]) continue;
-        float &tfar = RTCRayN_tfar(args->ray, n, i);
-        RTCRayN *r = args->ray;
+        float &tfar = RTCRayN_tfar(r, n, i);
         Ray ray({RTCRayN_org_x(r, n, i), RTCRayN_org_y(r, n, i), RTCRayN_org_z(r, n, i)},
                 {RTCRayN_dir_x(r, n, i), RTCRayN_dir_y(r, n, i), RTCRayN_dir_z(r, n, i)},
                 RTCRayN_tnear(r, n, i), tfar);
