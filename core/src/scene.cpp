@@ -223,7 +223,7 @@ Scene::Scene(SceneObjects objects) : m_obj(std::move(objects)), m_embree(new Emb
     double total = 0;
     for (const auto &em : m_obj.emitters) {
         em->set_scene(*this);
-        if (em->flags() & EmitterInfinite) m_environment.push_back(em.get());
+        if ((em->flags() & EmitterInfinite) && !em->is_delta()) m_environment.push_back(em.get());
         m_hittable_emitters = m_hittable_emitters || !em->is_delta();
         weights.push_back(em->sampling_weight());
         total += weights.back();
@@ -233,6 +233,7 @@ Scene::Scene(SceneObjects objects) : m_obj(std::move(objects)), m_embree(new Emb
     m_emitter_distr = DiscreteDistribution(weights);
     for (size_t i = 0; i < m_obj.emitters.size(); ++i)
         e.emitter_pmf[m_obj.emitters[i].get()] = m_emitter_distr.pmf(uint32_t(i));
+    for (const Emitter *env : m_environment) m_environment_pmf.push_back(pdf_emitter(env));
 }
 
 Scene::~Scene() = default;
@@ -389,7 +390,8 @@ Color Scene::eval_environment(const Ray &ray) const {
 
 float Scene::pdf_environment(Vector3f d) const {
     float pdf = 0;
-    for (const Emitter *e : m_environment) pdf += e->pdf_environment(d) * pdf_emitter(e);
+    for (size_t i = 0; i < m_environment.size(); ++i)
+        pdf += m_environment[i]->pdf_environment(d) * m_environment_pmf[i];
     return pdf;
 }
 

@@ -68,9 +68,11 @@ public:
                                                      Point2f u) const = 0;
     /// Density with which `sample_direction` from `ref` produces `ds` (zero for delta lights).
     virtual float pdf_direction(const SurfaceInteraction &ref, const DirectionSample &ds) const = 0;
-    /// Radiance leaving a surface emitter at `si` towards `si.wi`.
+    /// Radiance leaving a surface emitter at `si` towards `si.wi` (zero for a delta emitter,
+    /// which integrators may leave uncalled).
     virtual Color eval(const SurfaceInteraction &si) const { return {}; }
-    /// Radiance arriving along `ray` from an infinite emitter.
+    /// Radiance arriving along `ray` from an infinite emitter (the scene calls it for those
+    /// that are not delta emitters only).
     virtual Color eval_environment(const Ray &ray) const { return {}; }
     /// Density of `sample_direction` for an infinite emitter in world direction `d`.
     virtual float pdf_environment(Vector3f d) const { return 0; }

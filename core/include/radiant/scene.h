@@ -111,7 +111,10 @@ public:
 
 private:
     SceneObjects m_obj;
+    /// The infinite emitters that a ray can find (not the delta ones: `directional`), and the
+    /// probability with which `sample_emitter` picks each.
     std::vector<const Emitter *> m_environment;
+    std::vector<float> m_environment_pmf;
     DiscreteDistribution m_emitter_distr;
     BoundingBox m_bbox;
     BoundingSphere m_sphere;
