@@ -33,7 +33,7 @@ void packet(benchmark::State &state, const std::string &name, HitDetail detail) 
     size_t i = 0;
     for (auto _ : state) {
         l.scene->ray_intersect_packet(&l.coherent[P * (i++ % packets)], P, hits, RayVisibility::All,
-                                      detail);
+                                      detail, true);
         benchmark::DoNotOptimize(hits[0].t);
     }
     state.counters["rays/s"] =

@@ -204,7 +204,7 @@ RenderStats SamplingIntegrator::render(const Scene &scene, const RenderOptions &
                             auto [ray, wk] = camera_sample(*lanes[k], x, y, s + k, pos[k]);
                             rays[k] = ray, weight[k] = wk;
                         }
-                        scene.ray_intersect_packet(rays, n, hits, *packets, detail);
+                        scene.ray_intersect_packet(rays, n, hits, *packets, detail, true);
                         Li_hit_packet(scene, lane_samplers, rays, hits, n, L);
                         for (int k = 0; k < n; ++k) splat(x, y, s + k, pos[k], weight[k] * L[k]);
                     }

@@ -272,7 +272,7 @@ SurfaceInteraction Scene::ray_intersect(const Ray &ray, RayVisibility visibility
 }
 
 void Scene::ray_intersect_packet(const Ray *rays, int n, SurfaceInteraction *out,
-                                 RayVisibility visibility, HitDetail detail) const {
+                                 RayVisibility visibility, HitDetail detail, bool coherent) const {
     static_assert(PacketSize == 8, "the packet is an RTCRayHit8");
     if (n <= 0) return;
     if (n == 1 && detail == HitDetail::Full) {
@@ -281,7 +281,7 @@ void Scene::ray_intersect_packet(const Ray *rays, int n, SurfaceInteraction *out
     }
     RTCIntersectContext ctx;
     rtcInitIntersectContext(&ctx);
-    ctx.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+    if (coherent) ctx.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
     alignas(32) RTCRayHit8 rh;
     alignas(32) int valid[PacketSize];
     const unsigned mask = visibility == RayVisibility::All ? AllRays : SkipEmittersRay;

@@ -58,10 +58,11 @@ public:
     static constexpr int PacketSize = 8;
     /// `ray_intersect` of `n` <= PacketSize rays traced together, as one Embree packet: `out[i]`
     /// is what `ray_intersect(rays[i], visibility)` returns (in part, as `detail` says).
-    /// Coherent rays (a pixel's camera rays) trace several times faster so than one by one.
+    /// Coherent rays (a pixel's camera rays) trace several times faster so than one by one,
+    /// more so with `coherent` (Embree's coherent traversal), which slows incoherent ones.
     void ray_intersect_packet(const Ray *rays, int n, SurfaceInteraction *out,
                               RayVisibility visibility = RayVisibility::All,
-                              HitDetail detail = HitDetail::Full) const;
+                              HitDetail detail = HitDetail::Full, bool coherent = false) const;
     /// Whether anything blocks the ray within (tmin, tmax).
     bool ray_test(const Ray &ray) const;
     /// `ray_test` of `n` <= PacketSize rays traced together: `blocked[i] = ray_test(rays[i])`.
