@@ -190,7 +190,8 @@ public:
         return Li(scene, sampler, ray);
     }
     /// `Li_hit` of the `n` <= Scene::PacketSize camera rays of a packet, lane i with
-    /// `samplers[i]`, into `out[i]`; the loop calls it for each packet. An integrator may trace
+    /// `samplers[i]` and hit `hits[i]` (which it may overwrite), into `out[i]`; the loop calls
+    /// it for each packet. An integrator may trace
     /// its lanes' later rays together here (`direct`: their shadow rays), as long as each lane
     /// draws the numbers and gets the value `Li_hit` would give it. The default calls `Li_hit`
     /// lane by lane.
