@@ -155,7 +155,6 @@ RenderStats SamplingIntegrator::render(const Scene &scene, const RenderOptions &
                            uint32_t s1) {
         int ox = int(tile % tx) * TileSize, oy = int(tile / tx) * TileSize;
         int bw = std::min(TileSize, w - ox), bh = std::min(TileSize, h - oy);
-        auto sampler = proto.clone();
         std::vector<float> aov(aovs.size());
         uint64_t bad = 0, total = 0, taken = 0;
         auto splat = [&](int x, int y, uint32_t s, Point2f pos, Color L) {
@@ -173,6 +172,8 @@ RenderStats SamplingIntegrator::render(const Scene &scene, const RenderOptions &
             aovs.empty() ? camera_ray_visibility() : std::nullopt;
         const HitDetail detail = camera_hit_detail();
         constexpr int P = Scene::PacketSize;
+        // One sampler a lane with packets, one for the whole tile without.
+        std::unique_ptr<Sampler> sampler = packets ? nullptr : proto.clone();
         std::vector<std::unique_ptr<Sampler>> lanes(packets ? P : 0);
         Sampler *lane_samplers[P];
         for (size_t k = 0; k < lanes.size(); ++k)

@@ -20,6 +20,33 @@ void user_bounds(const RTCBoundsFunctionArguments *args) {
     *args->bounds_o = {b.lo.x, b.lo.y, b.lo.z, 0, b.hi.x, b.hi.y, b.hi.z, 0};
 }
 
+/// The ray mask of rays that see what `visibility` admits.
+unsigned ray_mask(RayVisibility visibility) {
+    return visibility == RayVisibility::All ? AllRays : SkipEmittersRay;
+}
+
+/// Lane `i` of a packet of `n` Embree rays.
+Ray lane_ray(RTCRayN *r, unsigned n, unsigned i) {
+    return Ray({RTCRayN_org_x(r, n, i), RTCRayN_org_y(r, n, i), RTCRayN_org_z(r, n, i)},
+               {RTCRayN_dir_x(r, n, i), RTCRayN_dir_y(r, n, i), RTCRayN_dir_z(r, n, i)},
+               RTCRayN_tnear(r, n, i), RTCRayN_tfar(r, n, i));
+}
+
+static_assert(Scene::PacketSize == 8, "a packet is an RTCRay8");
+
+/// Fills Embree's packet with `n` <= 8 rays of ray mask `mask`, marking the other lanes
+/// invalid (they repeat the first ray, so that every lane holds finite numbers).
+void fill_packet(RTCRay8 &r, int *valid, const Ray *rays, int n, unsigned mask) {
+    for (int k = 0; k < Scene::PacketSize; ++k) {
+        const Ray &ray = rays[k < n ? k : 0];
+        valid[k] = k < n ? -1 : 0;
+        r.org_x[k] = ray.o.x, r.org_y[k] = ray.o.y, r.org_z[k] = ray.o.z;
+        r.dir_x[k] = ray.d.x, r.dir_y[k] = ray.d.y, r.dir_z[k] = ray.d.z;
+        r.tnear[k] = ray.tmin, r.tfar[k] = ray.tmax, r.time[k] = 0;
+        r.mask[k] = mask, r.id[k] = 0, r.flags[k] = 0;
+    }
+}
+
 // Embree calls these with one ray (rtcIntersect1) or a packet of N (rtcIntersect8), whose
 // lanes `valid` marks.
 void user_intersect(const RTCIntersectFunctionNArguments *args) {
@@ -30,10 +57,7 @@ void user_intersect(const RTCIntersectFunctionNArguments *args) {
     for (unsigned i = 0; i < n; ++i) {
         if (!args->valid[i]) continue;
         float &tfar = RTCRayN_tfar(r, n, i);
-        Ray ray({RTCRayN_org_x(r, n, i), RTCRayN_org_y(r, n, i), RTCRayN_org_z(r, n, i)},
-                {RTCRayN_dir_x(r, n, i), RTCRayN_dir_y(r, n, i), RTCRayN_dir_z(r, n, i)},
-                RTCRayN_tnear(r, n, i), tfar);
-        float t = shape->intersect(ray, args->primID);
+        float t = shape->intersect(lane_ray(r, n, i), args->primID);
         if (!(t < tfar)) continue;
         tfar = t;
         RTCHitN_u(h, n, i) = RTCHitN_v(h, n, i) = 0;
@@ -51,10 +75,7 @@ void user_occluded(const RTCOccludedFunctionNArguments *args) {
     for (unsigned i = 0; i < n; ++i) {
         if (!args->valid[i]) continue;
         float &tfar = RTCRayN_tfar(r, n, i);
-        Ray ray({RTCRayN_org_x(r, n, i), RTCRayN_org_y(r, n, i), RTCRayN_org_z(r, n, i)},
-                {RTCRayN_dir_x(r, n, i), RTCRayN_dir_y(r, n, i), RTCRayN_dir_z(r, n, i)},
-                RTCRayN_tnear(r, n, i), tfar);
-        if (shape->intersect(ray, args->primID) < tfar) tfar = -Inf;
+        if (shape->intersect(lane_ray(r, n, i), args->primID) < tfar) tfar = -Inf;
     }
 }
 
@@ -72,6 +93,12 @@ struct Scene::Embree {
     /// `inst` is valid.
     SurfaceInteraction complete(const Ray &ray, float t, unsigned geom, unsigned prim, Point2f uv,
                                 unsigned inst) const;
+    /// The geometry set a hit's geometry id refers to: the top level's, or the group of
+    /// instance `inst` when it is valid.
+    const GeometrySet &set_of(unsigned inst) const {
+        return inst == RTC_INVALID_GEOMETRY_ID ? top
+                                               : groups.at(top.by_geom_id[inst]->instanced_group());
+    }
 
     RTCDevice device = nullptr;
     GeometrySet top;
@@ -249,9 +276,8 @@ SurfaceInteraction Scene::Embree::complete(const Ray &ray, float t, unsigned geo
         return top.by_geom_id[geom]->compute_surface_interaction(ray, t, prim, uv);
     // An instance: the group's shape completes the hit in group space (Embree's t is the same
     // along the untransformed, unnormalized local ray), then it moves to world space.
-    const Shape *instance = top.by_geom_id[inst];
-    const GeometrySet &group = groups.at(instance->instanced_group());
-    const Transform &to_world = instance->instance_to_world();
+    const GeometrySet &group = set_of(inst);
+    const Transform &to_world = top.by_geom_id[inst]->instance_to_world();
     Transform to_local = to_world.inverse();
     Ray local(to_local.apply_point(ray.o), to_local.apply_vector(ray.d), ray.tmin, ray.tmax);
     SurfaceInteraction si = group.by_geom_id[geom]->compute_surface_interaction(local, t, prim, uv);
@@ -262,7 +288,7 @@ SurfaceInteraction Scene::ray_intersect(const Ray &ray, RayVisibility visibility
     RTCIntersectContext ctx;
     rtcInitIntersectContext(&ctx);
     RTCRayHit rh{};
-    const unsigned mask = visibility == RayVisibility::All ? AllRays : SkipEmittersRay;
+    const unsigned mask = ray_mask(visibility);
     rh.ray = {ray.o.x, ray.o.y, ray.o.z,  ray.tmin, ray.d.x, ray.d.y,
               ray.d.z, 0,       ray.tmax, mask,     0,       0};
     rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
@@ -273,7 +299,6 @@ SurfaceInteraction Scene::ray_intersect(const Ray &ray, RayVisibility visibility
 
 void Scene::ray_intersect_packet(const Ray *rays, int n, SurfaceInteraction *out,
                                  RayVisibility visibility, HitDetail detail, bool coherent) const {
-    static_assert(PacketSize == 8, "the packet is an RTCRayHit8");
     if (n <= 0) return;
     if (n == 1 && detail == HitDetail::Full) {
         out[0] = ray_intersect(rays[0], visibility);
@@ -284,16 +309,9 @@ void Scene::ray_intersect_packet(const Ray *rays, int n, SurfaceInteraction *out
     if (coherent) ctx.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
     alignas(32) RTCRayHit8 rh;
     alignas(32) int valid[PacketSize];
-    const unsigned mask = visibility == RayVisibility::All ? AllRays : SkipEmittersRay;
-    for (int k = 0; k < PacketSize; ++k) {
-        const Ray &ray = rays[k < n ? k : 0];
-        valid[k] = k < n ? -1 : 0;
-        rh.ray.org_x[k] = ray.o.x, rh.ray.org_y[k] = ray.o.y, rh.ray.org_z[k] = ray.o.z;
-        rh.ray.dir_x[k] = ray.d.x, rh.ray.dir_y[k] = ray.d.y, rh.ray.dir_z[k] = ray.d.z;
-        rh.ray.tnear[k] = ray.tmin, rh.ray.tfar[k] = ray.tmax, rh.ray.time[k] = 0;
-        rh.ray.mask[k] = mask, rh.ray.id[k] = 0, rh.ray.flags[k] = 0;
+    fill_packet(rh.ray, valid, rays, n, ray_mask(visibility));
+    for (int k = 0; k < PacketSize; ++k)
         rh.hit.geomID[k] = rh.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
-    }
     rtcIntersect8(valid, m_embree->top.scene, &ctx, &rh);
     for (int k = 0; k < n; ++k) {
         const unsigned geom = rh.hit.geomID[k], inst = rh.hit.instID[0][k];
@@ -304,11 +322,7 @@ void Scene::ray_intersect_packet(const Ray *rays, int n, SurfaceInteraction *out
         }
         out[k] = SurfaceInteraction();
         if (geom == RTC_INVALID_GEOMETRY_ID) continue;
-        const GeometrySet &set =
-            inst == RTC_INVALID_GEOMETRY_ID
-                ? m_embree->top
-                : m_embree->groups.at(m_embree->top.by_geom_id[inst]->instanced_group());
-        out[k].t = rh.ray.tfar[k], out[k].shape = set.by_geom_id[geom];
+        out[k].t = rh.ray.tfar[k], out[k].shape = m_embree->set_of(inst).by_geom_id[geom];
         out[k].prim_index = rh.hit.primID[k];
         // Barycentrics of mesh triangles only, as `Mesh::compute_surface_interaction` keeps them.
         if (out[k].shape->as_mesh()) out[k].prim_uv = uv;
@@ -334,14 +348,7 @@ void Scene::ray_test_packet(const Ray *rays, int n, bool *blocked) const {
     rtcInitIntersectContext(&ctx);
     alignas(32) RTCRay8 r;
     alignas(32) int valid[PacketSize];
-    for (int k = 0; k < PacketSize; ++k) {
-        const Ray &ray = rays[k < n ? k : 0];
-        valid[k] = k < n ? -1 : 0;
-        r.org_x[k] = ray.o.x, r.org_y[k] = ray.o.y, r.org_z[k] = ray.o.z;
-        r.dir_x[k] = ray.d.x, r.dir_y[k] = ray.d.y, r.dir_z[k] = ray.d.z;
-        r.tnear[k] = ray.tmin, r.tfar[k] = ray.tmax, r.time[k] = 0;
-        r.mask[k] = ~0u, r.id[k] = 0, r.flags[k] = 0;
-    }
+    fill_packet(r, valid, rays, n, AllRays);
     rtcOccluded8(valid, m_embree->top.scene, &ctx, &r);
     for (int k = 0; k < n; ++k) blocked[k] = r.tfar[k] < 0;
 }
