@@ -55,7 +55,8 @@ TEST(Needs, SecondMomentsOnlyWithMoment) {
 TEST(Needs, MeshesStoreNormalsAndUvsOnlyWhenTheFileHasThem) {
     // Per triangle: 4 vertices * 12 bytes / 2 triangles = 24 for positions, 12 for indices;
     // normals add 24, uvs 16. A file without normals gets Mitsuba's generated vertex normals
-    // unless face_normals is set, which is how such a mesh stores none.
+    // unless face_normals is set, which is how such a mesh stores none, and keeps a face frame
+    // (24) instead.
     auto bytes = [](bool normals, bool uvs, bool face_normals = true) {
         auto objs = load_scene_string(
             test::scene_xml(R"(<shape type="obj"><string name="filename" value=")" +
@@ -66,12 +67,12 @@ TEST(Needs, MeshesStoreNormalsAndUvsOnlyWhenTheFileHasThem) {
         EXPECT_EQ(m->has_uvs(), uvs);
         return m->bytes_per_triangle();
     };
-    EXPECT_FLOAT_EQ(bytes(false, false), 36.f);
+    EXPECT_FLOAT_EQ(bytes(false, false), 60.f);
     EXPECT_FLOAT_EQ(bytes(true, false, false), 60.f);
     EXPECT_FLOAT_EQ(bytes(false, false, false), 60.f);
-    EXPECT_FLOAT_EQ(bytes(false, true), 52.f);
+    EXPECT_FLOAT_EQ(bytes(false, true), 76.f);
     EXPECT_FLOAT_EQ(bytes(true, true, false), 76.f);
-    EXPECT_FLOAT_EQ(bytes(true, true), 52.f); // face_normals drops the file's normals too
+    EXPECT_FLOAT_EQ(bytes(true, true), 76.f); // face_normals drops the file's normals too
 }
 
 TEST(Needs, ImageLibrariesOnlyForFormatsOtherThanExrAndPng) {

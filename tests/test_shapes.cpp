@@ -256,3 +256,62 @@ TEST(SDFGrid, RefusesWhatMitsubaRefuses) {
               std::string::npos);
     EXPECT_NE(error("").find("needs a filename"), std::string::npos);
 }
+
+TEST(Shapes, FaceFramesGiveTheBitsOfFramesComputedAtTheHit) {
+    // A mesh without vertex normals keeps each triangle's normal and frame up to
+    // Mesh::FaceFrameLimit triangles and computes them at each hit past it: the same triangles
+    // on either side of the limit must give the same surface interactions, bit for bit.
+    // Triangle 0 is plain, 1 has uvs of no area (the tangents' fallback), 2 has edges so short
+    // against its uvs that dp/du is under from_tangent's threshold (Frame(n)'s fallback).
+    const char *vertices = "0 0 0 0 0\n1 0.2 0 1 0.1\n0.3 1 0.5 0.2 1\n"
+                           "2 0 0 0.5 0.5\n3 0 1 0.5 0.5\n2 1 0.2 0.5 0.5\n"
+                           "0 0 5 0 0\n1e-7 0 5 1e6 0\n0 1e-7 5 0 1e6\n";
+    auto ply = [&](const std::string &name, uint32_t faces) {
+        std::string text = fmt::format("ply\nformat ascii 1.0\nelement vertex 9\nproperty float x\n"
+                                       "property float y\nproperty float z\nproperty float u\n"
+                                       "property float v\nelement face {}\nproperty list uchar "
+                                       "int vertex_indices\nend_header\n{}3 0 1 2\n3 3 4 5\n"
+                                       "3 6 7 8\n",
+                                       faces, vertices);
+        for (uint32_t f = 3; f < faces; ++f) text += "3 0 1 2\n";
+        return test::write_temp(name, text);
+    };
+    const std::string few = ply("frames_few.ply", 3),
+                      many = ply("frames_many.ply", Mesh::FaceFrameLimit + 1);
+    for (const char *flip : {"false", "true"}) {
+        auto load = [&](const std::string &file) {
+            return shape(fmt::format(R"(<shape type="ply"><string name="filename" value="{}"/>
+                <boolean name="face_normals" value="true"/>
+                <boolean name="flip_normals" value="{}"/></shape>)",
+                                     file, flip));
+        };
+        auto cached = load(few), computed = load(many);
+        ASSERT_EQ(computed->as_mesh()->triangle_count(), Mesh::FaceFrameLimit + 1);
+        // 9 vertices of 12 + 8 bytes, 12 bytes of indices a triangle, 24 of frame.
+        EXPECT_FLOAT_EQ(cached->as_mesh()->bytes_per_triangle(), 9 * 20 / 3.f + 12 + 24);
+        EXPECT_FLOAT_EQ(computed->as_mesh()->bytes_per_triangle(),
+                        9 * 20 / float(Mesh::FaceFrameLimit + 1) + 12);
+        Ray ray(Point3f(0.2f, 0.3f, 9), normalize(Vector3f(0.1f, -0.2f, -1)));
+        for (uint32_t prim = 0; prim < 3; ++prim)
+            for (Point2f b : {Point2f(0.2f, 0.3f), Point2f(0.7f, 0.1f), Point2f(0, 0)}) {
+                SurfaceInteraction a = cached->compute_surface_interaction(ray, 2, prim, b),
+                                   c = computed->compute_surface_interaction(ray, 2, prim, b);
+                for (auto [x, y] :
+                     {std::pair(a.p, c.p), std::pair(a.p_error, c.p_error), std::pair(a.n, c.n),
+                      std::pair(a.sh_frame.s, c.sh_frame.s), std::pair(a.sh_frame.t, c.sh_frame.t),
+                      std::pair(a.sh_frame.n, c.sh_frame.n), std::pair(a.dp_du, c.dp_du),
+                      std::pair(a.dp_dv, c.dp_dv), std::pair(a.wi, c.wi)})
+                    EXPECT_EQ(std::memcmp(&x, &y, sizeof x), 0)
+                        << "triangle " << prim << ", flip " << flip << ": (" << x.x << ", " << x.y
+                        << ", " << x.z << ") against (" << y.x << ", " << y.y << ", " << y.z << ")";
+                EXPECT_EQ(std::memcmp(&a.uv, &c.uv, sizeof a.uv), 0);
+                // The two fallbacks are taken.
+                if (prim == 1) {
+                    EXPECT_TRUE(a.dp_du == Frame(a.n * (flip[0] == 't' ? -1.f : 1.f)).s);
+                }
+                if (prim == 2) {
+                    EXPECT_TRUE(a.sh_frame.s == Frame(a.n).s);
+                }
+            }
+    }
+}

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cstring>
 
 namespace radiant {
 
@@ -142,6 +143,7 @@ void Mesh::set_geometry(TriangleMesh mesh, const Transform &to_world, bool flip_
     mesh.indices.resize(3 * (faces - dropped));
     if (dropped > 0) mesh.indices.shrink_to_fit();
     m_indices = std::move(mesh.indices);
+    cache_face_frames();
 }
 
 float Mesh::triangle_area(const uint32_t *idx) const {
@@ -171,8 +173,9 @@ namespace {
 /// dp/du and dp/dv of a triangle from its edges and their uv differences. Where the uvs occupy
 /// no area (det = 0), Mitsuba 3.9.1 keeps its coordinate_system of the unflipped face normal
 /// `n` (measured), which is Frame(n)'s branchless basis.
-void tangents_from_uv(Vector3f e1, Vector3f e2, Point2f d1, Point2f d2, Normal3f n, Vector3f &dp_du,
-                      Vector3f &dp_dv) {
+[[gnu::always_inline]] inline void tangents_from_uv(Vector3f e1, Vector3f e2, Point2f d1,
+                                                    Point2f d2, Normal3f n, Vector3f &dp_du,
+                                                    Vector3f &dp_dv) {
     float det = d1.x * d2.y - d1.y * d2.x;
     if (det != 0 && std::isfinite(det)) {
         float inv = 1 / det;
@@ -184,7 +187,47 @@ void tangents_from_uv(Vector3f e1, Vector3f e2, Point2f d1, Point2f d2, Normal3f
     dp_du = f.s, dp_dv = f.t;
 }
 
+/// dp/du and dp/dv of the triangle at `idx` with edges `e1`, `e2` and normal `n`; `uvs` is
+/// null for a mesh without them. Always inlined, as is tangents_from_uv: GCC passes a Vector3f
+/// to an out-of-line call in pieces it stores and reloads, a store-forwarding stall that was a
+/// quarter of a hit's time (docs/performance.md, plan item 8).
+[[gnu::always_inline]] inline void triangle_tangents(const Point2f *uvs, const uint32_t *idx,
+                                                     Vector3f e1, Vector3f e2, Normal3f n,
+                                                     Vector3f &dp_du, Vector3f &dp_dv) {
+    if (uvs) {
+        Point2f t0 = uvs[idx[0]], t1 = uvs[idx[1]], t2 = uvs[idx[2]];
+        tangents_from_uv(e1, e2, t1 - t0, t2 - t0, n, dp_du, dp_dv);
+    } else {
+        // Mitsuba 3.9.1 without uvs: the barycentric parametrisation, uv = (b1, b2), so the
+        // tangents are the edges (measured; anisotropic BSDFs and normal maps follow them).
+        dp_du = e1, dp_dv = e2;
+    }
+}
+
 } // namespace
+
+void Mesh::cache_face_frames() {
+    m_face_frames = {};
+    if (!m_normals.empty() || triangle_count() > FaceFrameLimit) return;
+    m_face_frames.resize(triangle_count());
+    parallel_range(m_face_frames.size(), 1 << 14, [&](size_t lo, size_t hi) {
+        for (size_t f = lo; f < hi; ++f) {
+            const uint32_t *idx = &m_indices[3 * f];
+            const Point3f p0 = m_positions[idx[0]];
+            const Vector3f e1 = m_positions[idx[1]] - p0, e2 = m_positions[idx[2]] - p0;
+            // The same operations as compute_surface_interaction's, so the same bits.
+            const Normal3f n = normalize(cross(e1, e2));
+            Vector3f dp_du, dp_dv;
+            triangle_tangents(m_uvs.empty() ? nullptr : m_uvs.data(), idx, e1, e2, n, dp_du, dp_dv);
+            const Frame frame = Frame::from_tangent(m_flip ? -n : n, dp_du);
+            // A hit rebuilds t as cross(n, s), which is from_tangent's t unless it fell back;
+            // compared bit for bit, since a zero's sign would differ.
+            const Vector3f t = cross(frame.n, frame.s);
+            const bool fallback = std::memcmp(&t, &frame.t, sizeof t) != 0;
+            m_face_frames[f] = {n, fallback ? Vector3f() : frame.s};
+        }
+    });
+}
 
 SurfaceInteraction Mesh::compute_surface_interaction(const Ray &ray, float t, uint32_t prim,
                                                      Point2f uv) const {
@@ -200,25 +243,26 @@ SurfaceInteraction Mesh::compute_surface_interaction(const Ray &ray, float t, ui
     si.p = p0 * b0 + p1 * b1 + p2 * b2;
     si.p_error = Vector3f(max_component(max(abs(p0), max(abs(p1), abs(p2)))) * gamma_bound(7));
     const Vector3f e1 = p1 - p0, e2 = p2 - p0;
-    const Normal3f n = normalize(cross(e1, e2));
+    const FaceFrame *cached = m_face_frames.empty() ? nullptr : &m_face_frames[prim];
+    const Normal3f n = cached ? cached->n : normalize(cross(e1, e2));
     si.n = m_flip ? -n : n;
-    Normal3f ns = si.n;
-    if (!m_normals.empty()) {
-        Normal3f interp = m_normals[idx[0]] * b0 + m_normals[idx[1]] * b1 + m_normals[idx[2]] * b2;
-        float len = norm(interp);
-        if (len > 0) ns = m_flip ? -interp / len : interp / len;
-    }
-    if (!m_uvs.empty()) {
-        Point2f t0 = m_uvs[idx[0]], t1 = m_uvs[idx[1]], t2 = m_uvs[idx[2]];
-        si.uv = t0 * b0 + t1 * b1 + t2 * b2;
-        tangents_from_uv(e1, e2, t1 - t0, t2 - t0, n, si.dp_du, si.dp_dv);
+    si.uv = m_uvs.empty() ? Point2f(b1, b2)
+                          : m_uvs[idx[0]] * b0 + m_uvs[idx[1]] * b1 + m_uvs[idx[2]] * b2;
+    triangle_tangents(m_uvs.empty() ? nullptr : m_uvs.data(), idx, e1, e2, n, si.dp_du, si.dp_dv);
+    if (cached) {
+        const Vector3f s = cached->s;
+        si.sh_frame =
+            s.x == 0 && s.y == 0 && s.z == 0 ? Frame(si.n) : Frame(s, cross(si.n, s), si.n);
     } else {
-        // Mitsuba 3.9.1 without uvs: the barycentric parametrisation, uv = (b1, b2), so the
-        // tangents are the edges (measured; anisotropic BSDFs and normal maps follow them).
-        si.uv = {b1, b2};
-        si.dp_du = e1, si.dp_dv = e2;
+        Normal3f ns = si.n;
+        if (!m_normals.empty()) {
+            Normal3f interp =
+                m_normals[idx[0]] * b0 + m_normals[idx[1]] * b1 + m_normals[idx[2]] * b2;
+            float len = norm(interp);
+            if (len > 0) ns = m_flip ? -interp / len : interp / len;
+        }
+        si.sh_frame = Frame::from_tangent(ns, si.dp_du);
     }
-    si.sh_frame = Frame::from_tangent(ns, si.dp_du);
     si.prim_index = prim;
     si.prim_uv = uv;
     si.shape = this;
@@ -235,7 +279,7 @@ PositionSample Mesh::sample_position(Point2f u) const {
     const uint32_t *idx = &m_indices[3 * prim];
     Point3f p0 = m_positions[idx[0]], p1 = m_positions[idx[1]], p2 = m_positions[idx[2]];
     ps.p = p0 * (1 - b.x - b.y) + p1 * b.x + p2 * b.y;
-    ps.n = normalize(cross(p1 - p0, p2 - p0));
+    ps.n = m_face_frames.empty() ? normalize(cross(p1 - p0, p2 - p0)) : m_face_frames[prim].n;
     if (m_flip) ps.n = -ps.n;
     if (!m_uvs.empty())
         ps.uv = m_uvs[idx[0]] * (1 - b.x - b.y) + m_uvs[idx[1]] * b.x + m_uvs[idx[2]] * b.y;
@@ -289,7 +333,8 @@ Color Mesh::eval_attribute(const std::string &name, const SurfaceInteraction &si
 
 float Mesh::bytes_per_triangle() const {
     size_t bytes = m_positions.size() * sizeof(Point3f) + m_indices.size() * sizeof(uint32_t) +
-                   m_normals.size() * sizeof(Normal3f) + m_uvs.size() * sizeof(Point2f);
+                   m_normals.size() * sizeof(Normal3f) + m_uvs.size() * sizeof(Point2f) +
+                   m_face_frames.size() * sizeof(FaceFrame);
     for (const MeshAttribute &a : m_attributes) bytes += a.values.size() * sizeof(float);
     return m_indices.empty() ? 0.f : float(bytes) / float(triangle_count());
 }

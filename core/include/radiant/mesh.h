@@ -31,8 +31,10 @@ public:
     bool has_uvs() const { return !m_uvs.empty(); }
     const std::vector<MeshAttribute> &attributes() const { return m_attributes; }
     /// Memory the geometry takes, per triangle (normals, UVs and attributes only count when
-    /// present).
+    /// present; so do the face frames, below).
     float bytes_per_triangle() const;
+    /// The most triangles a mesh may have for its face frames (below) to be kept: 24 MiB.
+    static constexpr uint32_t FaceFrameLimit = 1u << 20;
 
 protected:
     /// Takes object-space geometry and moves it to world space with `to_world`. Throws on a
@@ -41,6 +43,17 @@ protected:
     void set_geometry(TriangleMesh mesh, const Transform &to_world, bool flip_normals);
 
 private:
+    /// A mesh without vertex normals shades each triangle with a frame of its own: kept per
+    /// triangle up to FaceFrameLimit triangles, it saves each hit and each area sample the
+    /// square roots and divisions of a normal and a frame (a third of a hit's cost).
+    struct FaceFrame {
+        /// The geometric normal before flip_normals.
+        Normal3f n;
+        /// The shading frame's first axis; zero where the frame is Frame(n)'s fallback.
+        Vector3f s;
+    };
+    /// Fills m_face_frames where the mesh qualifies (set_geometry calls it last).
+    void cache_face_frames();
     /// The area of the triangle whose vertex indices start at `idx`.
     float triangle_area(const uint32_t *idx) const;
     /// The table that picks triangles by area, built on first use: only meshes that are
@@ -54,6 +67,7 @@ private:
     std::vector<Point2f> m_uvs;
     /// Only meshes whose file has extra properties have any.
     std::vector<MeshAttribute> m_attributes;
+    std::vector<FaceFrame> m_face_frames;
     mutable std::once_flag m_area_once;
     /// Set once the table exists: every light sample checks it, and std::call_once costs a
     /// pthread_once call and four thread-local accesses each time.

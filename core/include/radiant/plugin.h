@@ -11,7 +11,7 @@ namespace radiant {
 
 /// Bumped whenever the SDK headers change beyond comments and whitespace; core/abi-hashes.txt
 /// records the headers' hash for each version and tests/test_abi.cpp enforces it.
-constexpr int PluginAbiVersion = 18;
+constexpr int PluginAbiVersion = 19;
 
 using PluginFactory = ObjectPtr (*)(const Properties &);
 
