@@ -58,11 +58,11 @@ const Emitter *SurfaceInteraction::emitter() const {
     return shape ? shape->emitter() : nullptr;
 }
 
-Ray SurfaceInteraction::spawn_ray(Vector3f d) const {
+Ray SurfaceInteraction::spawn_ray(const Vector3f &d) const {
     return Ray(offset_ray_origin(p, p_error, n, d), d);
 }
 
-Ray SurfaceInteraction::spawn_ray_to(Point3f target) const {
+Ray SurfaceInteraction::spawn_ray_to(const Point3f &target) const {
     Point3f o = offset_ray_origin(p, p_error, n, target - p);
     Vector3f d = target - o;
     // The shadow ray stops slightly before the target so it does not hit the target's surface.

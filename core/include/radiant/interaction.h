@@ -45,9 +45,9 @@ struct SurfaceInteraction {
     const Medium *target_medium(Vector3f d) const;
 
     /// A ray leaving this point in direction `d`, offset so it does not hit this surface again.
-    Ray spawn_ray(Vector3f d) const;
+    Ray spawn_ray(const Vector3f &d) const;
     /// A shadow ray from this point to `target` that stops just short of it.
-    Ray spawn_ray_to(Point3f target) const;
+    Ray spawn_ray_to(const Point3f &target) const;
 };
 
 } // namespace radiant
