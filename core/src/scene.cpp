@@ -395,7 +395,7 @@ Color Scene::eval_environment(const Ray &ray) const {
     return L;
 }
 
-float Scene::pdf_environment(Vector3f d) const {
+float Scene::pdf_environment(const Vector3f &d) const {
     float pdf = 0;
     for (size_t i = 0; i < m_environment.size(); ++i)
         pdf += m_environment[i]->pdf_environment(d) * m_environment_pmf[i];

@@ -31,7 +31,7 @@ bool SurfaceInteraction::is_medium_transition() const {
     return shape && shape->interior_medium() != shape->exterior_medium();
 }
 
-const Medium *SurfaceInteraction::target_medium(Vector3f d) const {
+const Medium *SurfaceInteraction::target_medium(const Vector3f &d) const {
     if (!shape) return nullptr;
     return dot(d, n) > 0 ? shape->exterior_medium() : shape->interior_medium();
 }

@@ -89,7 +89,7 @@ Transform Transform::look_at(Point3f origin, Point3f target, Vector3f up) {
     return Transform(m);
 }
 
-Point3f Transform::apply_point(Point3f p) const {
+Point3f Transform::apply_point(const Point3f &p) const {
     double r[4];
     for (int i = 0; i < 4; ++i)
         r[i] = m_m.m[i][0] * p.x + m_m.m[i][1] * p.y + m_m.m[i][2] * p.z + m_m.m[i][3];
@@ -97,13 +97,13 @@ Point3f Transform::apply_point(Point3f p) const {
     return {float(r[0]), float(r[1]), float(r[2])};
 }
 
-Vector3f Transform::apply_vector(Vector3f v) const {
+Vector3f Transform::apply_vector(const Vector3f &v) const {
     double r[3];
     for (int i = 0; i < 3; ++i) r[i] = m_m.m[i][0] * v.x + m_m.m[i][1] * v.y + m_m.m[i][2] * v.z;
     return {float(r[0]), float(r[1]), float(r[2])};
 }
 
-Normal3f Transform::apply_normal(Normal3f n) const {
+Normal3f Transform::apply_normal(const Normal3f &n) const {
     double r[3];
     for (int i = 0; i < 3; ++i)
         r[i] = m_inv.m[0][i] * n.x + m_inv.m[1][i] * n.y + m_inv.m[2][i] * n.z;

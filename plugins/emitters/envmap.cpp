@@ -77,7 +77,7 @@ public:
         return lookup(dir_to_uv(normalize(m_to_local.apply_vector(ray.d))));
     }
 
-    float pdf_environment(Vector3f d) const override {
+    float pdf_environment(const Vector3f &d) const override {
         return pdf_uv_dir(dir_to_uv(normalize(m_to_local.apply_vector(d))));
     }
 

@@ -75,7 +75,7 @@ public:
     /// that are not delta emitters only).
     virtual Color eval_environment(const Ray &ray) const { return {}; }
     /// Density of `sample_direction` for an infinite emitter in world direction `d`.
-    virtual float pdf_environment(Vector3f d) const { return 0; }
+    virtual float pdf_environment(const Vector3f &d) const { return 0; }
     /// Samples a ray leaving the emitter; returns it with power/pdf.
     virtual EmitterRaySample sample_ray(Point2f u1, Point2f u2) const = 0;
     /// Total emitted power (photon emission picks emitters by it).

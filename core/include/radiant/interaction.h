@@ -42,7 +42,7 @@ struct SurfaceInteraction {
     bool is_medium_transition() const;
     /// The medium a ray leaving in world direction `d` travels in: the shape's exterior
     /// medium on the side its geometric normal faces, the interior one on the other.
-    const Medium *target_medium(Vector3f d) const;
+    const Medium *target_medium(const Vector3f &d) const;
 
     /// A ray leaving this point in direction `d`, offset so it does not hit this surface again.
     Ray spawn_ray(const Vector3f &d) const;

@@ -89,7 +89,7 @@ public:
     /// Radiance of the infinite emitters along an escaping ray.
     Color eval_environment(const Ray &ray) const;
     /// Density of the environment emitters for an escaping direction (pick included).
-    float pdf_environment(Vector3f d) const;
+    float pdf_environment(const Vector3f &d) const;
     /// Whether a ray can find emission: false when every emitter is a delta light (point,
     /// spot, directional ...), whose `eval` and `eval_environment` are zero for any ray.
     bool has_hittable_emitters() const { return m_hittable_emitters; }

@@ -37,10 +37,10 @@ public:
     Transform inverse() const { return {m_inv, m_m}; }
     const Matrix4 &matrix() const { return m_m; }
 
-    Point3f apply_point(Point3f p) const;
-    Vector3f apply_vector(Vector3f v) const;
+    Point3f apply_point(const Point3f &p) const;
+    Vector3f apply_vector(const Vector3f &v) const;
     /// Normals transform with the inverse transpose.
-    Normal3f apply_normal(Normal3f n) const;
+    Normal3f apply_normal(const Normal3f &n) const;
     /// Column `i` of the matrix: the image of axis `i` (0 to 2), or the translation (3).
     Vector3f column(int i) const {
         return {float(m_m.m[0][i]), float(m_m.m[1][i]), float(m_m.m[2][i])};
