@@ -4,12 +4,16 @@
 #include "radiant/texture.h"
 #include "radiant/warp.h"
 
+#include <optional>
+
 namespace radiant {
 
 class AreaLight final : public Emitter {
 public:
     explicit AreaLight(const Properties &props) {
         m_radiance = props.get_texture("radiance", Color(1.f));
+        if (std::dynamic_pointer_cast<ConstantTexture>(m_radiance))
+            m_constant = m_radiance->maximum();
         m_flags = EmitterSurface;
     }
 
@@ -19,6 +23,7 @@ public:
                                              Point2f u) const override {
         DirectionSample ds = m_shape->sample_direction(ref, u);
         if (ds.pdf <= 0 || dot(ds.d, ds.n) >= 0) return {ds, {}};
+        if (m_constant) return {ds, *m_constant / ds.pdf};
         SurfaceInteraction at;
         at.p = ds.p, at.n = ds.n, at.shape = m_shape;
         at.uv = ds.uv;
@@ -31,7 +36,8 @@ public:
     }
 
     Color eval(const SurfaceInteraction &si) const override {
-        return si.wi.z > 0 ? m_radiance->eval(si) : Color();
+        if (!(si.wi.z > 0)) return {};
+        return m_constant ? *m_constant : m_radiance->eval(si);
     }
 
     EmitterRaySample sample_ray(Point2f u1, Point2f u2) const override {
@@ -55,6 +61,9 @@ public:
 
 private:
     std::shared_ptr<Texture> m_radiance;
+    /// The radiance where it is a constant: a light sample then builds no interaction for the
+    /// texture's virtual call.
+    std::optional<Color> m_constant;
     const Shape *m_shape = nullptr;
 };
 
