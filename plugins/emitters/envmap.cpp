@@ -143,7 +143,7 @@ private:
         float v00, v10, v01, v11, mean;
     };
     Corners corners(int i, int j) const {
-        auto w = [&](int x, int y) { return m_weight[size_t(y) * m_w + size_t(x % m_w)]; };
+        auto w = [&](int x, int y) { return m_weight[size_t(y) * m_w + wrap(x)]; };
         Corners c{w(i, j), w(i + 1, j), w(i, j + 1), w(i + 1, j + 1), 0};
         c.mean = 0.25f * (c.v00 + c.v10 + c.v01 + c.v11);
         return c;
@@ -184,10 +184,15 @@ private:
             m_marginal.pmf(j) * m_rows[j].pmf(i) * (bilinear / c.mean) * float(m_w * (m_h - 1));
         return pdf_uv / (2 * Pi * Pi * sin_theta);
     }
-    /// Texel (i, j), with i wrapping around.
-    const Color &texel(int i, int j) const {
-        return m_texels[size_t(j) * m_w + size_t(((i % m_w) + m_w) % m_w)];
+    /// Column i wrapped into [0, width). Lookups ask for i in [0, width] only, which takes a
+    /// comparison instead of the integer divisions of `%` (12 of them per light sample).
+    size_t wrap(int i) const {
+        if (i >= 0 && i < m_w) return size_t(i);
+        if (i >= m_w && i - m_w < m_w) return size_t(i - m_w);
+        return size_t(((i % m_w) + m_w) % m_w);
     }
+    /// Texel (i, j), with i wrapping around.
+    const Color &texel(int i, int j) const { return m_texels[size_t(j) * m_w + wrap(i)]; }
     Color lookup(Point2f uv) const {
         Point2f g = grid(uv);
         int i = int(g.x), j = std::min(int(g.y), m_h - 2);
