@@ -30,7 +30,9 @@ public:
     }
 
     Color eval_environment(const Ray &) const override { return m_radiance; }
-    float pdf_environment(const Vector3f &) const override { return warp::square_to_uniform_sphere_pdf(); }
+    float pdf_environment(const Vector3f &) const override {
+        return warp::square_to_uniform_sphere_pdf();
+    }
 
     EmitterRaySample sample_ray(Point2f u1, Point2f u2) const override {
         // A direction into the scene, then a point on the disk of the bounding sphere facing it.
